@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(chutesim VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the physics is only meaningful to benchmark optimised.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Determinism contract (see README): no -march=native, no fast-math, no FMA contraction,
+# so the same case gives the same bits on any x86-64 machine.
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+                    -ffp-contract=off -fno-fast-math)
+
+find_package(PkgConfig REQUIRED)
+# Double-precision Bullet: flags and libs must come from the same module (engine-notes.md).
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tinyxml2 REQUIRED)
+find_package(assimp REQUIRED)
+
+include(cmake/modules.cmake)
+
+# One library per module; PRIVATE links make the module graph of DESIGN.md a link-time check.
+chutesim_module(core    PUBLIC_DEPS Eigen3::Eigen)
+chutesim_module(aero    PUBLIC_DEPS chutesim_core)
+chutesim_module(scene   PUBLIC_DEPS chutesim_core chutesim_aero PRIVATE_DEPS tinyxml2::tinyxml2 assimp::assimp)
+chutesim_module(physics PUBLIC_DEPS chutesim_core PRIVATE_DEPS PkgConfig::BULLET)
+chutesim_module(sdr     PUBLIC_DEPS chutesim_core)
+chutesim_module(sim     PUBLIC_DEPS chutesim_core chutesim_aero chutesim_scene chutesim_sdr PRIVATE_DEPS chutesim_physics)
+
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(chutesim ${CLI_SOURCES})
+target_link_libraries(chutesim PRIVATE chutesim_sim chutesim_scene chutesim_aero chutesim_core)
+target_compile_definitions(chutesim PRIVATE CHUTESIM_VERSION="${PROJECT_VERSION}")
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,67 @@
+#include "cli/arguments.h"
+
+#include <charconv>
+
+namespace chutesim::cli {
+
+Arguments::Arguments(const std::vector<std::string>& args, const std::vector<OptionDecl>& decls) {
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a.size() < 3 || a.rfind("--", 0) != 0) {
+      m_positional.push_back(a);
+      continue;
+    }
+    std::string name = a.substr(2);
+    std::optional<std::string> inline_value;
+    if (const size_t eq = name.find('='); eq != std::string::npos) {
+      inline_value = name.substr(eq + 1);
+      name = name.substr(0, eq);
+    }
+    const OptionDecl* decl = nullptr;
+    for (const OptionDecl& d : decls) {
+      if (d.name == name) decl = &d;
+    }
+    if (!decl) throw UsageError{"unknown option --" + name};
+    if (!decl->takes_value) {
+      if (inline_value) throw UsageError{"option --" + name + " takes no value"};
+      m_options[name] = "";
+      continue;
+    }
+    if (inline_value) {
+      m_options[name] = *inline_value;
+    } else if (i + 1 < args.size()) {
+      m_options[name] = args[++i];
+    } else {
+      throw UsageError{"option --" + name + " needs a value"};
+    }
+  }
+}
+
+std::optional<std::string> Arguments::value(const std::string& name) const {
+  const auto it = m_options.find(name);
+  if (it == m_options.end()) return std::nullopt;
+  return it->second;
+}
+
+unsigned long long Arguments::unsignedValue(const std::string& name, unsigned long long fallback) const {
+  const auto v = value(name);
+  if (!v) return fallback;
+  unsigned long long out = 0;
+  const auto res = std::from_chars(v->data(), v->data() + v->size(), out);
+  if (res.ec != std::errc() || res.ptr != v->data() + v->size() || v->empty()) {
+    throw UsageError{"option --" + name + " wants a whole number, got '" + *v + "'"};
+  }
+  return out;
+}
+
+std::string optionsHelp(const std::vector<OptionDecl>& decls) {
+  std::string out;
+  for (const OptionDecl& d : decls) {
+    std::string left = "  --" + d.name + (d.takes_value ? " VALUE" : "");
+    if (left.size() < 24) left.resize(24, ' ');
+    out += left + " " + d.help + "\n";
+  }
+  return out;
+}
+
+}  // namespace chutesim::cli

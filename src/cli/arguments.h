@@ -1,0 +1,38 @@
+#pragma once
+// A small strict command-line parser: positional arguments and --options, each option declared
+// with whether it takes a value. Unknown options are errors (exit code 2), never ignored.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace chutesim::cli {
+
+struct OptionDecl {
+  std::string name;   // without the leading dashes
+  bool takes_value = false;
+  std::string help;
+};
+
+class Arguments {
+ public:
+  // Throws UsageError for unknown options or a missing value.
+  Arguments(const std::vector<std::string>& args, const std::vector<OptionDecl>& decls);
+  bool has(const std::string& name) const { return m_options.count(name) > 0; }
+  std::optional<std::string> value(const std::string& name) const;
+  const std::vector<std::string>& positional() const { return m_positional; }
+  // An unsigned integer option, or the fallback; UsageError if malformed.
+  unsigned long long unsignedValue(const std::string& name, unsigned long long fallback) const;
+
+ private:
+  std::map<std::string, std::string> m_options;
+  std::vector<std::string> m_positional;
+};
+
+struct UsageError {
+  std::string message;
+};
+
+std::string optionsHelp(const std::vector<OptionDecl>& decls);
+
+}  // namespace chutesim::cli

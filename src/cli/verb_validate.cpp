@@ -1,0 +1,36 @@
+// chutesim validate SCENE...
+#include <iostream>
+
+#include "cli/arguments.h"
+#include "cli/verbs.h"
+#include "core/input_error.h"
+#include "scene/scenario_reader.h"
+#include "sim/model.h"
+
+namespace chutesim::cli {
+
+int verbValidate(const Args& args) {
+  const std::vector<OptionDecl> decls = {{"help", false, "this text"}};
+  const Arguments a(args, decls);
+  if (a.has("help")) {
+    std::cout << "usage: chutesim validate SCENE...\n\n"
+                 "Reads each scene with its includes, checks every element, attribute, unit and range, and\n"
+                 "loads its aero tables and mesh. Prints 'ok' or the first error as file:line: <element>: ...\n\n"
+              << optionsHelp(decls);
+    return 0;
+  }
+  if (a.positional().empty()) throw UsageError{"needs at least one SCENE"};
+  int status = 0;
+  for (const std::string& path : a.positional()) {
+    try {
+      buildModel(readScenario(path));
+      std::cout << path << ": ok\n";
+    } catch (const InputError& e) {
+      std::cerr << "chutesim: " << e.what() << "\n";
+      status = kExitInputError;
+    }
+  }
+  return status;
+}
+
+}  // namespace chutesim::cli

@@ -1,0 +1,48 @@
+#pragma once
+// Plain descriptions of what the physics world holds. No Bullet type appears here: the physics
+// module is the only code that sees Bullet (DESIGN.md module table).
+#include "core/vec.h"
+
+namespace chutesim {
+
+// A rigid body. The body frame origin is the centre of mass; inertia is about it in body axes.
+struct BodyDesc {
+  double mass_kg = 1.0;                        // 0 makes a fixed body (a test anchor)
+  Mat3 inertia_kgm2 = Mat3::Identity();
+  Vec3 position_m = Vec3::Zero();              // world
+  Quat orientation = Quat::Identity();         // body -> world
+  Vec3 velocity_mps = Vec3::Zero();            // world
+  Vec3 omega_body_radps = Vec3::Zero();        // body axes
+};
+
+struct BodyState {
+  Vec3 position_m = Vec3::Zero();
+  Quat orientation = Quat::Identity();         // body -> world
+  Vec3 velocity_mps = Vec3::Zero();            // world
+  Vec3 omega_world_radps = Vec3::Zero();
+  double mass_kg = 0.0;
+  Vec3 omega_body() const { return orientation.conjugate() * omega_world_radps; }
+  // World position and velocity of a point fixed in the body (body axes, from the CG).
+  Vec3 pointPosition(const Vec3& r_body) const { return position_m + orientation * r_body; }
+  Vec3 pointVelocity(const Vec3& r_body) const {
+    return velocity_mps + omega_world_radps.cross(orientation * r_body);
+  }
+};
+
+// A soft, tension-only elastic riser between two body-fixed points: T = k e + c de/dt when the
+// stretch e = |pB - pA| - L0 would be positive at the end of the step, else slack (T = 0).
+struct RiserParams {
+  double length_m = 1.0;
+  double stiffness_Npm = 1.0;
+  double damping_Nspm = 0.0;
+};
+
+struct RiserState {
+  double tension_N = 0.0;  // applied over the last step (the impulse divided by the step)
+  double length_m = 0.0;   // current distance between the attach points
+  bool taut = false;
+  Vec3 end_a_m = Vec3::Zero();  // world positions of the two ends
+  Vec3 end_b_m = Vec3::Zero();
+};
+
+}  // namespace chutesim

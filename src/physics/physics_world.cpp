@@ -1,0 +1,189 @@
+#include "physics/physics_world.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <Eigen/Eigenvalues>
+#include <stdexcept>
+
+#include "physics/riser_constraint.h"
+
+namespace chutesim {
+namespace {
+
+btVector3 toBt(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+Vec3 fromBt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
+btQuaternion toBt(const Quat& q) { return {q.x(), q.y(), q.z(), q.w()}; }
+Quat fromBt(const btQuaternion& q) { return Quat(q.w(), q.x(), q.y(), q.z()); }
+
+// Bullet wants a diagonal inertia in the body's own frame, so a body with products of inertia is
+// simulated in its principal frame: q_bullet = q_body * q_principal. A diagonal inertia keeps the
+// identity exactly, so the common case carries no round-off.
+struct PrincipalAxes {
+  Quat rotation = Quat::Identity();  // principal axes -> body axes
+  Vec3 moments = Vec3::Ones();
+};
+
+PrincipalAxes principalAxes(const Mat3& inertia) {
+  PrincipalAxes out;
+  const bool diagonal = inertia(0, 1) == 0 && inertia(0, 2) == 0 && inertia(1, 2) == 0 &&
+                        inertia(1, 0) == 0 && inertia(2, 0) == 0 && inertia(2, 1) == 0;
+  if (diagonal) {
+    out.moments = inertia.diagonal();
+    return out;
+  }
+  Eigen::SelfAdjointEigenSolver<Mat3> solver(inertia);
+  Mat3 axes = solver.eigenvectors();
+  if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
+  out.rotation = Quat(axes);
+  out.moments = solver.eigenvalues();
+  return out;
+}
+
+}  // namespace
+
+struct PhysicsWorld::Impl {
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher{&collision_config};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+  btEmptyShape shape;
+  double gravity = kStandardGravity;
+
+  struct Body {
+    std::unique_ptr<btRigidBody> rigid;
+    PrincipalAxes axes;
+  };
+  std::vector<Body> bodies;
+  struct Riser {
+    std::unique_ptr<RiserConstraint> constraint;
+    bool active = false;
+  };
+  std::vector<Riser> risers;
+
+  Body& at(int handle) {
+    if (handle < 0 || handle >= static_cast<int>(bodies.size())) throw std::out_of_range("body handle");
+    return bodies[static_cast<size_t>(handle)];
+  }
+  const Body& at(int handle) const { return const_cast<Impl*>(this)->at(handle); }
+};
+
+PhysicsWorld::PhysicsWorld(double gravity_mps2) : m_impl(std::make_unique<Impl>()) {
+  m_impl->gravity = gravity_mps2;
+  // Gravity is applied by step() as a force, so that the risers' implicit solve sees it.
+  m_impl->world.setGravity(btVector3(0, 0, 0));
+  // Every constraint row has its impulse pinned by its limits, so one iteration solves them exactly.
+  m_impl->world.getSolverInfo().m_numIterations = 1;
+}
+
+PhysicsWorld::~PhysicsWorld() {
+  for (auto& r : m_impl->risers) {
+    if (r.active) m_impl->world.removeConstraint(r.constraint.get());
+  }
+  for (auto& b : m_impl->bodies) m_impl->world.removeRigidBody(b.rigid.get());
+}
+
+int PhysicsWorld::addBody(const BodyDesc& desc) {
+  Impl::Body body;
+  body.axes = principalAxes(desc.inertia_kgm2);
+  const Quat q_bt = desc.orientation * body.axes.rotation;
+  btRigidBody::btRigidBodyConstructionInfo info(desc.mass_kg, nullptr, &m_impl->shape,
+                                                toBt(body.axes.moments));
+  info.m_startWorldTransform = btTransform(toBt(q_bt), toBt(desc.position_m));
+  info.m_linearDamping = 0;
+  info.m_angularDamping = 0;
+  info.m_friction = 0;
+  body.rigid = std::make_unique<btRigidBody>(info);
+  btRigidBody& rb = *body.rigid;
+  rb.setLinearVelocity(toBt(desc.velocity_mps));
+  rb.setAngularVelocity(toBt(desc.orientation * desc.omega_body_radps));
+  // Gyroscopic terms are needed for the NESC tumbling-brick case (engine-notes.md).
+  rb.setFlags(rb.getFlags() | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
+  rb.setActivationState(DISABLE_DEACTIVATION);
+  // No collision pairs: group 0 and mask 0 (riser contact comes with its own shapes).
+  m_impl->world.addRigidBody(&rb, 0, 0);
+  rb.setGravity(btVector3(0, 0, 0));
+  m_impl->bodies.push_back(std::move(body));
+  return static_cast<int>(m_impl->bodies.size()) - 1;
+}
+
+void PhysicsWorld::setMass(int handle, double mass_kg, const Mat3& inertia_kgm2) {
+  Impl::Body& body = m_impl->at(handle);
+  // Only the principal moments change; the principal axes stay those the body was built with.
+  const Mat3 r = body.axes.rotation.toRotationMatrix();
+  const Vec3 moments = (r.transpose() * inertia_kgm2 * r).diagonal();
+  body.rigid->setMassProps(mass_kg, toBt(moments));
+  body.rigid->updateInertiaTensor();
+}
+
+int PhysicsWorld::addRiser(int body_a, const Vec3& r_a_body, int body_b, const Vec3& r_b_body,
+                           const RiserParams& p) {
+  Impl::Body& a = m_impl->at(body_a);
+  Impl::Body& b = m_impl->at(body_b);
+  const Vec3 pa = a.axes.rotation.conjugate() * r_a_body;
+  const Vec3 pb = b.axes.rotation.conjugate() * r_b_body;
+  Impl::Riser riser;
+  riser.constraint = std::make_unique<RiserConstraint>(*a.rigid, toBt(pa), *b.rigid, toBt(pb), p);
+  riser.active = true;
+  m_impl->world.addConstraint(riser.constraint.get(), true);
+  m_impl->risers.push_back(std::move(riser));
+  return static_cast<int>(m_impl->risers.size()) - 1;
+}
+
+void PhysicsWorld::removeRiser(int handle) {
+  Impl::Riser& r = m_impl->risers.at(static_cast<size_t>(handle));
+  if (!r.active) return;
+  m_impl->world.removeConstraint(r.constraint.get());
+  r.active = false;
+}
+
+bool PhysicsWorld::riserActive(int handle) const {
+  return m_impl->risers.at(static_cast<size_t>(handle)).active;
+}
+
+void PhysicsWorld::applyForce(int handle, const Vec3& force_N) {
+  m_impl->at(handle).rigid->applyCentralForce(toBt(force_N));
+}
+
+void PhysicsWorld::applyTorque(int handle, const Vec3& torque_Nm) {
+  m_impl->at(handle).rigid->applyTorque(toBt(torque_Nm));
+}
+
+void PhysicsWorld::applyImpulse(int handle, const Vec3& impulse_Ns, const Vec3& r_body) {
+  Impl::Body& body = m_impl->at(handle);
+  const btVector3 r_world = body.rigid->getWorldTransform().getBasis() * toBt(body.axes.rotation.conjugate() * r_body);
+  body.rigid->applyImpulse(toBt(impulse_Ns), r_world);
+}
+
+void PhysicsWorld::step(double h) {
+  for (auto& b : m_impl->bodies) {
+    btRigidBody& rb = *b.rigid;
+    if (rb.getInvMass() > 0) rb.applyCentralForce(btVector3(0, 0, -m_impl->gravity / rb.getInvMass()));
+  }
+  for (auto& r : m_impl->risers) {
+    if (r.active) r.constraint->prepare(h);
+  }
+  // Exactly one step of h (engine-notes.md: maxSubSteps 0); forces are cleared afterwards.
+  m_impl->world.stepSimulation(h, 0);
+}
+
+BodyState PhysicsWorld::body(int handle) const {
+  const Impl::Body& body = m_impl->at(handle);
+  const btRigidBody& rb = *body.rigid;
+  BodyState s;
+  s.position_m = fromBt(rb.getCenterOfMassPosition());
+  s.orientation = (fromBt(rb.getOrientation()) * body.axes.rotation.conjugate()).normalized();
+  s.velocity_mps = fromBt(rb.getLinearVelocity());
+  s.omega_world_radps = fromBt(rb.getAngularVelocity());
+  s.mass_kg = rb.getInvMass() > 0 ? 1.0 / rb.getInvMass() : 0.0;
+  return s;
+}
+
+RiserState PhysicsWorld::riser(int handle) const {
+  return m_impl->risers.at(static_cast<size_t>(handle)).constraint->state();
+}
+
+int PhysicsWorld::bodyCount() const { return static_cast<int>(m_impl->bodies.size()); }
+int PhysicsWorld::riserCount() const { return static_cast<int>(m_impl->risers.size()); }
+
+}  // namespace chutesim

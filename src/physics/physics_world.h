@@ -1,0 +1,49 @@
+#pragma once
+// The Bullet multibody world: rigid bodies joined by tension-only risers, stepped at a fixed step by
+// the executive. Forces are applied at the top of every step and are cleared by the step.
+#include <memory>
+#include <vector>
+
+#include "physics/body_types.h"
+
+namespace chutesim {
+
+class PhysicsWorld {
+ public:
+  explicit PhysicsWorld(double gravity_mps2);
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  // Adds a body; returns its handle (creation order fixes simulation order: determinism contract).
+  int addBody(const BodyDesc& desc);
+  // Changes mass and inertia, keeping velocity: with the apparent-mass force of the caller this is
+  // m dv/dt = F - dm/dt v_rel (see sim/canopy_body.cpp).
+  void setMass(int body, double mass_kg, const Mat3& inertia_kgm2);
+
+  // Adds a riser between body-fixed points (body axes, from each CG); returns its handle.
+  int addRiser(int body_a, const Vec3& r_a_body, int body_b, const Vec3& r_b_body, const RiserParams& p);
+  // Removes a riser from the Bullet world (removeConstraint): a drogue release, or a re-rigging.
+  void removeRiser(int riser);
+  bool riserActive(int riser) const;
+
+  // Force through the CG and torque, world axes, for the coming step only. Gravity is added by step().
+  void applyForce(int body, const Vec3& force_N);
+  void applyTorque(int body, const Vec3& torque_Nm);
+  // An instantaneous impulse at a body-fixed point (body axes), e.g. a mortar's reaction.
+  void applyImpulse(int body, const Vec3& impulse_Ns_world, const Vec3& r_body);
+
+  // One step of h seconds: gravity, risers (implicit tension), then Bullet's integrator.
+  void step(double h_s);
+
+  BodyState body(int handle) const;
+  RiserState riser(int handle) const;
+  int bodyCount() const;
+  int riserCount() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+};
+
+}  // namespace chutesim

@@ -1,0 +1,95 @@
+#include "physics/riser_constraint.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace chutesim {
+namespace {
+
+// Acceleration of a body-fixed point from the forces accumulated on the body for this step:
+// a = F/m + alpha x r + w x (w x r), alpha = I^-1 tau (gyroscopic torque neglected over one step).
+btVector3 pointAcceleration(const btRigidBody& body, const btVector3& r) {
+  const btVector3 w = body.getAngularVelocity();
+  const btVector3 alpha = body.getInvInertiaTensorWorld() * body.getTotalTorque();
+  return body.getTotalForce() * body.getInvMass() + alpha.cross(r) + w.cross(w.cross(r));
+}
+
+btScalar inverseMassAlong(const btRigidBody& body, const btVector3& r, const btVector3& n) {
+  const btVector3 rn = r.cross(n);
+  return body.getInvMass() + rn.dot(body.getInvInertiaTensorWorld() * rn);
+}
+
+}  // namespace
+
+RiserConstraint::RiserConstraint(btRigidBody& a, const btVector3& pivot_a, btRigidBody& b,
+                                 const btVector3& pivot_b, const RiserParams& params)
+    : btTypedConstraint(D6_CONSTRAINT_TYPE, a, b),
+      m_pivot_a(pivot_a),
+      m_pivot_b(pivot_b),
+      m_params(params) {}
+
+void RiserConstraint::prepare(btScalar h) {
+  const btRigidBody& a = getRigidBodyA();
+  const btRigidBody& b = getRigidBodyB();
+  m_ra = a.getWorldTransform().getBasis() * m_pivot_a;
+  m_rb = b.getWorldTransform().getBasis() * m_pivot_b;
+  const btVector3 d = (b.getCenterOfMassPosition() + m_rb) - (a.getCenterOfMassPosition() + m_ra);
+  m_length = d.length();
+  m_tension = 0;
+  m_impulse = 0;
+  if (m_length <= btScalar(1e-9)) return;  // coincident ends: no axis, and certainly slack
+  m_axis = d / m_length;
+
+  const btVector3 dv = (b.getLinearVelocity() + b.getAngularVelocity().cross(m_rb)) -
+                       (a.getLinearVelocity() + a.getAngularVelocity().cross(m_ra));
+  const btScalar stretch = m_length - m_params.length_m;
+  const btScalar stretch_rate = m_axis.dot(dv);
+  // Second derivative of |d| = n . d'' + |d'_perp|^2 / |d|: the axial part of the relative
+  // acceleration plus the geometric term of a swinging riser.
+  const btVector3 dv_perp = dv - m_axis * stretch_rate;
+  const btScalar a_ext = m_axis.dot(pointAcceleration(b, m_rb) - pointAcceleration(a, m_ra)) +
+                         dv_perp.length2() / m_length;
+  const btScalar w = inverseMassAlong(a, m_ra, m_axis) + inverseMassAlong(b, m_rb, m_axis);
+  const btScalar k = m_params.stiffness_Npm;
+  const btScalar kc = k * h + m_params.damping_Nspm;
+  const btScalar tension = (k * stretch + kc * (stretch_rate + h * a_ext)) / (1 + kc * h * w);
+  m_tension = std::max<btScalar>(tension, 0);
+  m_impulse = m_tension * h;
+}
+
+void RiserConstraint::getInfo1(btConstraintInfo1* info) {
+  info->m_numConstraintRows = m_impulse > 0 ? 1 : 0;
+  info->nub = 0;
+}
+
+void RiserConstraint::getInfo2(btConstraintInfo2* info) {
+  // One row: the impulse pulls A toward B and B toward A along the riser axis.
+  const btVector3 ang_a = m_ra.cross(m_axis);
+  const btVector3 ang_b = -m_rb.cross(m_axis);
+  for (int i = 0; i < 3; ++i) {
+    info->m_J1linearAxis[i] = m_axis[i];
+    info->m_J1angularAxis[i] = ang_a[i];
+    info->m_J2linearAxis[i] = -m_axis[i];
+    info->m_J2angularAxis[i] = ang_b[i];
+  }
+  info->m_constraintError[0] = 0;
+  info->cfm[0] = 0;
+  info->m_lowerLimit[0] = m_impulse;
+  info->m_upperLimit[0] = m_impulse;
+}
+
+RiserState RiserConstraint::state() const {
+  RiserState s;
+  s.tension_N = m_tension;
+  s.taut = m_tension > 0;
+  const btRigidBody& a = getRigidBodyA();
+  const btRigidBody& b = getRigidBodyB();
+  const btVector3 pa = a.getCenterOfMassPosition() + a.getWorldTransform().getBasis() * m_pivot_a;
+  const btVector3 pb = b.getCenterOfMassPosition() + b.getWorldTransform().getBasis() * m_pivot_b;
+  s.end_a_m = Vec3(pa.x(), pa.y(), pa.z());
+  s.end_b_m = Vec3(pb.x(), pb.y(), pb.z());
+  s.length_m = (s.end_b_m - s.end_a_m).norm();
+  return s;
+}
+
+}  // namespace chutesim

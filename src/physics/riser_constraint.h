@@ -1,0 +1,46 @@
+#pragma once
+// A tension-only riser as a custom Bullet constraint (engine-notes.md: the form that worked).
+// Each step, prepare() solves the backward-Euler tension of the spring-damper along the riser axis,
+// including the relative acceleration the forces already applied would give, and the constraint then
+// offers Bullet one row whose impulse is pinned to that value through its limits (cfm 0). Slack
+// risers offer no row. A release is removeConstraint.
+//
+// Backward Euler on the stretch e = |pB - pA| - L0, with w the inverse effective mass along the axis:
+//   de'/dt = de/dt + h (a_ext - w T),  e' = e + h de'/dt,  T = k e' + c de'/dt
+//   =>  T = [k e + (k h + c)(de/dt + h a_ext)] / (1 + (k h + c) h w),   T := max(T, 0)
+// which stays stable for any k at any step (the explicit spring chatters at high stiffness).
+#include <btBulletDynamicsCommon.h>
+
+#include "physics/body_types.h"
+
+namespace chutesim {
+
+class RiserConstraint : public btTypedConstraint {
+ public:
+  RiserConstraint(btRigidBody& a, const btVector3& pivot_a, btRigidBody& b, const btVector3& pivot_b,
+                  const RiserParams& params);
+
+  // Computes this step's tension from the bodies' current state and the forces applied so far.
+  void prepare(btScalar h);
+
+  void getInfo1(btConstraintInfo1* info) override;
+  void getInfo2(btConstraintInfo2* info) override;
+  void setParam(int, btScalar, int) override {}
+  btScalar getParam(int, int) const override { return 0; }
+
+  RiserState state() const;
+
+ private:
+  btVector3 m_pivot_a;  // body A principal frame, from its CG
+  btVector3 m_pivot_b;
+  RiserParams m_params;
+  // Geometry of this step, shared by prepare() and getInfo2().
+  btVector3 m_axis{0, 0, 1};   // unit vector from A's end to B's end
+  btVector3 m_ra{0, 0, 0};     // world lever arms
+  btVector3 m_rb{0, 0, 0};
+  btScalar m_length = 0;
+  btScalar m_tension = 0;
+  btScalar m_impulse = 0;
+};
+
+}  // namespace chutesim

@@ -1,0 +1,362 @@
+#include "scene/grammar.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace chutesim {
+namespace {
+
+AttributeRule quantity(std::string_view name, Dimension d, std::string_view doc) {
+  AttributeRule r;
+  r.name = name;
+  r.kind = ValueKind::kQuantity;
+  r.dimension = d;
+  r.default_unit = defaultUnitFor(d);
+  r.doc = doc;
+  return r;
+}
+
+AttributeRule integer(std::string_view name, std::string_view doc) {
+  AttributeRule r;
+  r.name = name;
+  r.kind = ValueKind::kInteger;
+  r.doc = doc;
+  return r;
+}
+
+AttributeRule text(std::string_view name, std::string_view doc) {
+  AttributeRule r;
+  r.name = name;
+  r.kind = ValueKind::kText;
+  r.doc = doc;
+  return r;
+}
+
+AttributeRule path(std::string_view name, std::string_view doc) {
+  AttributeRule r;
+  r.name = name;
+  r.kind = ValueKind::kPath;
+  r.doc = doc;
+  return r;
+}
+
+AttributeRule choice(std::string_view name, std::vector<std::string_view> choices, std::string_view doc) {
+  AttributeRule r;
+  r.name = name;
+  r.kind = ValueKind::kChoice;
+  r.choices = std::move(choices);
+  r.doc = doc;
+  return r;
+}
+
+// x, y, z of a point or vector in the structural frame.
+std::vector<AttributeRule> xyz(Dimension d, std::string_view what) {
+  return {quantity("x", d, what).req(), quantity("y", d, what).req(), quantity("z", d, what).req()};
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream out;
+  out.precision(6);
+  out << v;
+  return out.str();
+}
+
+using D = Dimension;
+using C = ChildCount;
+
+std::vector<ElementRule> buildRules() {
+  std::vector<ElementRule> rules;
+  rules.push_back({"scene", "Root element: one simulation scenario.",
+                   {text("title", "Free text shown in reports.").def("")},
+                   {{"include", C::kList},
+                    {"vehicle", C::kRequired},
+                    {"parachute", C::kNamedRequired},
+                    {"sequence", C::kOptional},
+                    {"release", C::kOptional},
+                    {"atmosphere", C::kOptional},
+                    {"wind", C::kOptional},
+                    {"turbulence", C::kOptional},
+                    {"initial", C::kRequired},
+                    {"failure", C::kList},
+                    {"integration", C::kOptional},
+                    {"gravity", C::kOptional}}});
+  rules.push_back({"include",
+                   "Reads another scene file as the BASE of this one; this file OVERRIDES it (see the merge "
+                   "rule). Must come before every other element. Later includes override earlier ones.",
+                   {path("file", "Scene file, relative to the including file.").req()},
+                   {}});
+  rules.push_back({"vehicle", "The capsule: mass properties, aerodynamics, geometry.",
+                   {text("name", "Name used in reports.").def("capsule")},
+                   {{"mass", C::kRequired},
+                    {"inertia", C::kRequired},
+                    {"cg", C::kRequired},
+                    {"moment_reference", C::kRequired},
+                    {"reference", C::kRequired},
+                    {"aero", C::kRequired},
+                    {"mesh", C::kOptional}}});
+  rules.push_back({"mass", "Capsule mass.", {quantity("value", D::kMass, "Mass.").req().gt(0)}, {}});
+  rules.push_back({"inertia",
+                   "Inertia tensor about the CG in body axes. xy, xz, yz are the off-diagonal tensor elements "
+                   "(J_xy = -integral of x y dm). Must be positive definite and its principal moments must "
+                   "satisfy the triangle inequalities (I1 + I2 >= I3).",
+                   {quantity("xx", D::kInertia, "Roll moment (symmetry axis).").req().gt(0),
+                    quantity("yy", D::kInertia, "Pitch moment.").req().gt(0),
+                    quantity("zz", D::kInertia, "Yaw moment.").req().gt(0),
+                    quantity("xy", D::kInertia, "Tensor element J_xy.").def("0"),
+                    quantity("xz", D::kInertia, "Tensor element J_xz.").def("0"),
+                    quantity("yz", D::kInertia, "Tensor element J_yz.").def("0")},
+                   {}});
+  rules.push_back({"cg", "Centre of gravity, structural frame.", xyz(D::kLength, "Coordinate."), {}});
+  rules.push_back({"moment_reference", "Moment reference point of the aero tables, structural frame.",
+                   xyz(D::kLength, "Coordinate."), {}});
+  rules.push_back({"reference", "Aerodynamic reference quantities.",
+                   {quantity("area", D::kArea, "Reference area S.").req().gt(0),
+                    quantity("length", D::kLength, "Reference length c.").req().gt(0)},
+                   {}});
+  rules.push_back({"aero",
+                   "Aerodynamic tables (CSV, read by the aero module), relative to the file they are written in.",
+                   {path("static_alpha", "CSV: alpha_deg, mach, CA, CN, Cm.").req(),
+                    path("static_beta", "CSV: beta_deg, mach, CY, Cn.").req(),
+                    path("damping", "CSV: alpha_total_deg, Cmq.").req(),
+                    quantity("cmq_factor", D::kNone, "Scales the Cmq table.").def("1").ge(0)},
+                   {}});
+  rules.push_back({"mesh",
+                   "Capsule surface for contact and rendering (OBJ, STL, ... via assimp), structural frame, "
+                   "metres; OBJ groups become named zones.",
+                   {path("file", "Mesh file, relative to the file it is written in.").req()},
+                   {}});
+  rules.push_back({"parachute", "One parachute type; the number of canopies is the number of <attach> elements.",
+                   {text("name", "Unique name, referred to by extracted_by and <failure>.").req(),
+                    choice("kind", {"drogue", "main_pilot", "main"}, "Role in the sequence.").req()},
+                   {{"attach", C::kListRequired},
+                    {"riser", C::kRequired},
+                    {"canopy", C::kRequired},
+                    {"stage", C::kListRequired},
+                    {"deploy", C::kRequired},
+                    {"mortar_direction", C::kRequired}}});
+  rules.push_back({"attach", "Riser attach point of one canopy, structural frame. LIST: one per canopy.",
+                   xyz(D::kLength, "Coordinate."), {}});
+  rules.push_back({"riser", "Riser from the attach point to the canopy confluence.",
+                   {quantity("length", D::kLength, "Unstretched length.").req().gt(0),
+                    quantity("stiffness", D::kStiffness, "Stiffness of the whole riser (EA/L).").req().gt(0),
+                    quantity("damping", D::kDamping, "Damping of the whole riser.").req().ge(0)},
+                   {}});
+  rules.push_back({"canopy", "Canopy properties.",
+                   {quantity("mass", D::kMass, "Canopy mass.").req().gt(0),
+                    quantity("apparent_mass_coeff", D::kNone, "k_a of m_a = k_a rho (pi/6) D_p^3.").def("0.5").ge(0),
+                    quantity("diameter", D::kLength, "Nominal diameter D0.").req().gt(0),
+                    quantity("inflated_ratio", D::kNone, "D_p / D0 when fully open.").def("0.7").gt(0).le(1),
+                    quantity("packed_drag_area", D::kArea, "CdS before line stretch.").def("0.1").ge(0)},
+                   {}});
+  rules.push_back({"stage",
+                   "One inflation or reefing stage. LIST, in order; the last is full open. Fill time is "
+                   "fill_time if > 0, else fill_constant * D0 / V.",
+                   {quantity("drag_area", D::kArea, "CdS at the end of this stage's fill.").req().gt(0),
+                    quantity("fill_time", D::kTime, "Fixed fill time; 0 = use fill_constant.").def("0").ge(0),
+                    quantity("fill_constant", D::kNone, "Knacke's fill constant k.").def("8").gt(0),
+                    quantity("fill_exponent", D::kNone, "n of (t / t_fill)^n.").def("1").gt(0),
+                    quantity("delay", D::kTime, "Start after the previous stage began (disreef timer).").def("0").ge(0)},
+                   {}});
+  rules.push_back({"deploy", "What starts the deployment.",
+                   {choice("trigger", {"altitude", "release", "extraction"},
+                           "altitude: mortar below `altitude`; release: mortar at drogue release; extraction: "
+                           "pulled out by the pilot named in extracted_by.")
+                        .req(),
+                    quantity("altitude", D::kLength, "Mortar fire altitude; required for trigger altitude, ignored otherwise.").ge(0),
+                    quantity("mortar_speed", D::kVelocity, "Ejection speed relative to the capsule.").def("30").gt(0),
+                    text("extracted_by",
+                         "Name of the main_pilot parachute (same canopy count); required for trigger extraction.")
+                        .def("")},
+                   {}});
+  rules.push_back({"mortar_direction", "Mortar ejection direction, structural frame; nonzero, normalised by the reader.",
+                   xyz(D::kNone, "Component."), {}});
+  rules.push_back({"sequence", "Deployment sequence timing.",
+                   {quantity("latency", D::kTime, "Release command to cutters.").def("0.07").ge(0).le(1),
+                    quantity("run_after_release", D::kTime, "The run continues this long after release (at least 20 s).")
+                        .def("20")
+                        .ge(20),
+                    quantity("max_time", D::kTime, "A run still going then is stopped as failed.").def("400").gt(0).le(3600)},
+                   {{"window", C::kOptional}}});
+  rules.push_back({"window", "Release window: opens below open_altitude and no earlier than open_min_time.",
+                   {quantity("open_altitude", D::kLength, "Opening altitude; below every drogue deploy altitude.").req().ge(0),
+                    quantity("open_min_time", D::kTime, "Earliest opening after drogue mortar fire.").def("0").ge(0),
+                    quantity("length", D::kTime, "The window closes this long after it opened.").def("5").gt(0)},
+                   {}});
+  rules.push_back({"release", "Drogue release strategy.",
+                   {choice("strategy", {"time"}, "time: release at window open.").def("time")},
+                   {}});
+  rules.push_back({"atmosphere", "Atmosphere model.",
+                   {choice("model", {"us1976"}, "U.S. Standard Atmosphere 1976.").def("us1976"),
+                    quantity("temperature_offset", D::kTemperature, "Added to the standard temperature.").def("0").ge(-100).le(100),
+                    quantity("density_scale", D::kNone, "Multiplies the density.").def("1").gt(0)},
+                   {}});
+  rules.push_back({"wind", "Mean wind profile, linear between points.",
+                   {quantity("speed_scale", D::kNone, "Multiplies every profile speed.").def("1").ge(0),
+                    quantity("direction_offset", D::kAngle, "Added to every direction.").def("0"),
+                    quantity("shear", D::kFrequency, "Extra d|V|/dz above the lowest point.").def("0")},
+                   {{"point", C::kList}}});
+  rules.push_back({"point", "One wind profile point. LIST; altitudes strictly increasing.",
+                   {quantity("altitude", D::kLength, "Geometric altitude.").req(),
+                    quantity("speed", D::kVelocity, "Wind speed.").req().ge(0),
+                    quantity("direction", D::kAngle, "Where the wind comes FROM, clockwise from north.").req()},
+                   {}});
+  rules.push_back({"turbulence", "Dryden turbulence (MIL-F-8785C).",
+                   {choice("intensity", {"none", "light", "moderate", "severe"}, "Sets sigma.").def("none"),
+                    quantity("sigma", D::kVelocity, "-1 = from intensity; > 0 overrides it.").def("-1").ge(-1),
+                    quantity("length_scale", D::kLength, "L_u = L_v = L_w.").def("533.4").gt(0)},
+                   {}});
+  rules.push_back({"initial", "Capsule state at the start of the run (before drogue mortar fire).",
+                   {quantity("altitude", D::kLength, "Geometric altitude; at or above every deploy altitude.").req(),
+                    quantity("speed", D::kVelocity, "Air-relative speed.").req().gt(0),
+                    quantity("flight_path", D::kAngle, "Flight-path angle of the inertial velocity, negative down.")
+                        .req()
+                        .ge(-90)
+                        .le(90),
+                    quantity("heading", D::kAngle, "Of the inertial velocity, clockwise from north.").def("0"),
+                    quantity("alpha", D::kAngle, "Angle of attack.").req(),
+                    quantity("beta", D::kAngle, "Sideslip.").def("0"),
+                    quantity("bank", D::kAngle, "Bank angle phi (eq. 2).").def("0")},
+                   {{"rates", C::kOptional}}});
+  rules.push_back({"rates", "Initial body rates.",
+                   {quantity("p", D::kAngularRate, "Roll rate.").req(), quantity("q", D::kAngularRate, "Pitch rate.").req(),
+                    quantity("r", D::kAngularRate, "Yaw rate.").req()},
+                   {}});
+  rules.push_back({"failure", "A failed canopy. LIST.",
+                   {text("parachute", "Name of the parachute.").req(),
+                    integer("index", "Which canopy, 0-based, below the parachute's count.").req().ge(0),
+                    choice("mode", {"no_deploy"}, "no_deploy: the canopy never leaves the capsule.").def("no_deploy")},
+                   {}});
+  rules.push_back({"integration", "Physics step and recording.",
+                   {quantity("step", D::kTime, "Physics step.").req().ge(1e-4).le(0.02),
+                    integer("record_every", "Record every Nth step; max_time / (step * record_every) <= 5e6 rows.")
+                        .req()
+                        .ge(1)
+                        .le(100000)},
+                   {}});
+  rules.push_back({"gravity", "Uniform gravity.",
+                   {quantity("value", D::kAcceleration, "Acceleration of gravity.").req().ge(0).le(30)},
+                   {}});
+  return rules;
+}
+
+}  // namespace
+
+std::string_view defaultUnitFor(Dimension d) {
+  switch (d) {
+    case Dimension::kAngle: return "deg";
+    case Dimension::kAngularRate: return "deg/s";
+    case Dimension::kFrequency: return "1/s";
+    default: return siUnit(d);
+  }
+}
+
+AttributeRule AttributeRule::req() const {
+  AttributeRule r = *this;
+  r.required = true;
+  return r;
+}
+AttributeRule AttributeRule::def(std::string_view value) const {
+  AttributeRule r = *this;
+  r.default_value = value;
+  return r;
+}
+AttributeRule AttributeRule::gt(double v) const {
+  AttributeRule r = *this;
+  r.min = v;
+  r.min_open = true;
+  return r;
+}
+AttributeRule AttributeRule::ge(double v) const {
+  AttributeRule r = *this;
+  r.min = v;
+  r.min_open = false;
+  return r;
+}
+AttributeRule AttributeRule::lt(double v) const {
+  AttributeRule r = *this;
+  r.max = v;
+  r.max_open = true;
+  return r;
+}
+AttributeRule AttributeRule::le(double v) const {
+  AttributeRule r = *this;
+  r.max = v;
+  r.max_open = false;
+  return r;
+}
+
+bool AttributeRule::hasRange() const { return std::isfinite(min) || std::isfinite(max); }
+
+std::string AttributeRule::rangeText(double scale, std::string_view unit) const {
+  // scale converts a bound in default_unit into the unit being shown.
+  std::string suffix;
+  if (!unit.empty() && unit != "1") suffix.append(" ").append(unit);
+  const bool lo = std::isfinite(min);
+  const bool hi = std::isfinite(max);
+  if (lo && hi) {
+    return std::string("in ") + (min_open ? "(" : "[") + formatNumber(min * scale) + ", " +
+           formatNumber(max * scale) + (max_open ? ")" : "]") + suffix;
+  }
+  if (lo) return std::string(min_open ? "> " : ">= ") + formatNumber(min * scale) + suffix;
+  if (hi) return std::string(max_open ? "< " : "<= ") + formatNumber(max * scale) + suffix;
+  return "any value";
+}
+
+const AttributeRule* ElementRule::attribute(std::string_view name) const {
+  for (const auto& a : attributes) {
+    if (a.name == name) return &a;
+  }
+  return nullptr;
+}
+
+const ChildRule* ElementRule::child(std::string_view child_tag) const {
+  for (const auto& c : children) {
+    if (c.tag == child_tag) return &c;
+  }
+  return nullptr;
+}
+
+bool ElementRule::acceptsUnit() const {
+  for (const auto& a : attributes) {
+    if (a.kind == ValueKind::kQuantity && a.dimension != Dimension::kNone) return true;
+  }
+  return false;
+}
+
+std::string ElementRule::allowedAttributes() const {
+  std::string out;
+  for (const auto& a : attributes) {
+    if (!out.empty()) out += ", ";
+    out += a.name;
+  }
+  if (acceptsUnit()) out += out.empty() ? "unit" : ", unit";
+  return out.empty() ? "none" : out;
+}
+
+std::string ElementRule::allowedChildren() const {
+  std::string out;
+  for (const auto& c : children) {
+    if (!out.empty()) out += ", ";
+    out += c.tag;
+  }
+  return out.empty() ? "none" : out;
+}
+
+const std::vector<ElementRule>& grammarRules() {
+  static const std::vector<ElementRule> rules = buildRules();
+  return rules;
+}
+
+const ElementRule& sceneRule() { return grammarRules().front(); }
+
+const ElementRule* findElementRule(std::string_view tag) {
+  for (const auto& r : grammarRules()) {
+    if (r.tag == tag) return &r;
+  }
+  return nullptr;
+}
+
+bool isListCount(ChildCount c) { return c == ChildCount::kList || c == ChildCount::kListRequired; }
+bool isNamedCount(ChildCount c) { return c == ChildCount::kNamed || c == ChildCount::kNamedRequired; }
+
+}  // namespace chutesim

@@ -1,0 +1,268 @@
+#include "scene/scenario_builder.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <cstdio>
+
+#include "core/input_error.h"
+#include "scene/attribute_value.h"
+#include "scene/scene_path.h"
+
+namespace chutesim {
+namespace {
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// A path attribute resolved against the file it was written in.
+std::string pathOf(const ElementReader& e, const std::string& name) {
+  return resolveScenePath(e.where(name).file, e.text(name));
+}
+
+// Inertia tensor from its six elements; positive definite with principal moments that a rigid
+// body can have (each at most the sum of the other two).
+Mat3 readInertia(const ElementReader& e) {
+  Mat3 j;
+  const double xy = e.number("xy"), xz = e.number("xz"), yz = e.number("yz");
+  j << e.number("xx"), xy, xz, xy, e.number("yy"), yz, xz, yz, e.number("zz");
+  const Eigen::SelfAdjointEigenSolver<Mat3> solver(j);
+  const Vec3 p = solver.eigenvalues();  // ascending
+  const std::string moments = fmt(p[0]) + ", " + fmt(p[1]) + ", " + fmt(p[2]) + " kg*m^2";
+  if (!(p[0] > 0.0)) {
+    throw InputError(e.loc(), "inertia tensor is not positive definite (principal moments " + moments + ")");
+  }
+  if (p[0] + p[1] < p[2] * (1.0 - 1e-12)) {
+    throw InputError(e.loc(), "principal moments " + moments + " violate the triangle inequality I1 + I2 >= I3 (" +
+                                  fmt(p[0]) + " + " + fmt(p[1]) + " < " + fmt(p[2]) + "): no rigid body has them");
+  }
+  return j;
+}
+
+VehicleSpec readVehicle(const ElementReader& v, ScenarioSources& sources) {
+  VehicleSpec out;
+  out.name = v.text("name");
+  out.loc = v.loc();
+  out.mass_kg = ElementReader(*v.child("mass")).number("value");
+  out.inertia_kgm2 = readInertia(ElementReader(*v.child("inertia")));
+  out.aero.cg_m = ElementReader(*v.child("cg")).xyz();
+  out.aero.moment_reference_m = ElementReader(*v.child("moment_reference")).xyz();
+  const ElementReader ref(*v.child("reference"));
+  out.aero.reference_area_m2 = ref.number("area");
+  out.aero.reference_length_m = ref.number("length");
+  const ElementReader aero(*v.child("aero"));
+  out.aero.static_alpha_table = pathOf(aero, "static_alpha");
+  out.aero.static_beta_table = pathOf(aero, "static_beta");
+  out.aero.damping_table = pathOf(aero, "damping");
+  out.aero.cmq_factor = aero.number("cmq_factor");
+  out.aero.loc = aero.loc();
+  sources.static_alpha = aero.where("static_alpha");
+  sources.static_beta = aero.where("static_beta");
+  sources.damping = aero.where("damping");
+  if (const XmlNode* mesh = v.child("mesh")) {
+    const ElementReader m(*mesh);
+    out.mesh = pathOf(m, "file");
+    sources.mesh = m.where("file");
+  }
+  return out;
+}
+
+ParachuteKind kindOf(const std::string& s) {
+  if (s == "main_pilot") return ParachuteKind::kMainPilot;
+  if (s == "main") return ParachuteKind::kMain;
+  return ParachuteKind::kDrogue;
+}
+
+DeployTrigger triggerOf(const std::string& s) {
+  if (s == "release") return DeployTrigger::kRelease;
+  if (s == "extraction") return DeployTrigger::kExtraction;
+  return DeployTrigger::kAltitude;
+}
+
+ParachuteSpec readParachute(const ElementReader& p, ParachuteSources& sources) {
+  ParachuteSpec out;
+  out.name = p.text("name");
+  out.kind = kindOf(p.text("kind"));
+  out.loc = p.loc();
+  for (const XmlNode* a : p.children("attach")) out.attach_m.push_back(ElementReader(*a).xyz());
+
+  const ElementReader riser(*p.child("riser"));
+  out.riser = RiserSpec{riser.number("length"), riser.number("stiffness"), riser.number("damping"), riser.loc()};
+
+  const ElementReader canopy(*p.child("canopy"));
+  out.canopy_mass_kg = canopy.number("mass");
+  out.apparent_mass_coeff = canopy.number("apparent_mass_coeff");
+  out.nominal_diameter_m = canopy.number("diameter");
+  out.inflated_diameter_ratio = canopy.number("inflated_ratio");
+  out.packed_drag_area_m2 = canopy.number("packed_drag_area");
+
+  for (const XmlNode* s : p.children("stage")) {
+    const ElementReader st(*s);
+    out.stages.push_back(StageSpec{st.number("drag_area"), st.number("fill_time"), st.number("fill_constant"),
+                                   st.number("fill_exponent"), st.number("delay"), st.loc()});
+  }
+
+  const ElementReader deploy(*p.child("deploy"));
+  const std::string trigger = deploy.text("trigger");
+  out.trigger = triggerOf(trigger);
+  sources = ParachuteSources{deploy.loc(), deploy.where("altitude"), deploy.where("extracted_by")};
+  if (out.trigger == DeployTrigger::kAltitude) {
+    if (!deploy.has("altitude")) {
+      throw InputError(deploy.loc(), "missing attribute 'altitude' (required with trigger=\"altitude\")");
+    }
+    out.deploy_altitude_m = deploy.number("altitude");
+  }
+  // An altitude with another trigger is ignored rather than an error: an override may change the
+  // trigger of a base parachute but cannot delete the base's attribute.
+  out.mortar_speed_mps = deploy.number("mortar_speed");
+  out.extracted_by = deploy.text("extracted_by");
+  if (out.trigger == DeployTrigger::kExtraction && out.extracted_by.empty()) {
+    throw InputError(deploy.loc(), "missing attribute 'extracted_by' (required with trigger=\"extraction\": the name "
+                                   "of the main_pilot parachute that extracts it)");
+  }
+  if (out.trigger != DeployTrigger::kExtraction && !out.extracted_by.empty()) {
+    throw InputError(deploy.where("extracted_by"), "attribute 'extracted_by' applies only to trigger=\"extraction\"");
+  }
+
+  const ElementReader dir(*p.child("mortar_direction"));
+  const Vec3 d = dir.xyz();
+  if (!(d.norm() > 1e-9)) throw InputError(dir.loc(), "mortar_direction must be a nonzero vector");
+  out.mortar_direction = d.normalized();
+  return out;
+}
+
+SequenceSpec readSequence(const ElementReader& s, ScenarioSources& sources) {
+  SequenceSpec out;
+  out.release_latency_s = s.number("latency");
+  out.run_after_release_s = s.number("run_after_release");
+  out.max_time_s = s.number("max_time");
+  out.loc = s.loc();
+  out.window.loc = s.loc();
+  if (const XmlNode* w = s.child("window")) {
+    const ElementReader win(*w);
+    out.window = WindowSpec{win.number("open_altitude"), win.number("open_min_time"), win.number("length"), win.loc()};
+    sources.window_open_altitude = win.where("open_altitude");
+  }
+  return out;
+}
+
+WindSpec readWind(const ElementReader& w) {
+  WindSpec out;
+  out.speed_scale = w.number("speed_scale");
+  out.direction_offset_rad = w.number("direction_offset");
+  out.shear_per_s = w.number("shear");
+  out.loc = w.loc();
+  const XmlNode* previous = nullptr;
+  for (const XmlNode* p : w.children("point")) {
+    const ElementReader pt(*p);
+    const WindPoint point{pt.number("altitude"), pt.number("speed"), pt.number("direction")};
+    if (!out.profile.empty() && !(point.altitude_m > out.profile.back().altitude_m)) {
+      throw InputError(pt.where("altitude"), "wind point altitudes must be strictly increasing: " +
+                                                 fmt(point.altitude_m) + " m follows " +
+                                                 fmt(out.profile.back().altitude_m) + " m (line " +
+                                                 std::to_string(previous->loc.line) + ")");
+    }
+    out.profile.push_back(point);
+    previous = p;
+  }
+  return out;
+}
+
+TurbulenceSpec readTurbulence(const ElementReader& t) {
+  TurbulenceSpec out;
+  const std::string intensity = t.text("intensity");
+  out.intensity = intensity == "light"      ? TurbulenceIntensity::kLight
+                  : intensity == "moderate" ? TurbulenceIntensity::kModerate
+                  : intensity == "severe"   ? TurbulenceIntensity::kSevere
+                                            : TurbulenceIntensity::kNone;
+  out.sigma_mps = t.number("sigma");
+  if (out.sigma_mps != -1.0 && !(out.sigma_mps > 0.0)) {
+    throw InputError(t.where("sigma"), "attribute 'sigma' must be -1 (use the intensity's sigma) or > 0 m/s");
+  }
+  out.length_scale_m = t.number("length_scale");
+  out.loc = t.loc();
+  return out;
+}
+
+InitialStateSpec readInitial(const ElementReader& i) {
+  InitialStateSpec out;
+  out.altitude_m = i.number("altitude");
+  out.speed_mps = i.number("speed");
+  out.flight_path_rad = i.number("flight_path");
+  out.heading_rad = i.number("heading");
+  out.alpha_rad = i.number("alpha");
+  out.beta_rad = i.number("beta");
+  out.bank_rad = i.number("bank");
+  out.loc = i.loc();
+  if (const XmlNode* r = i.child("rates")) {
+    const ElementReader rates(*r);
+    out.rates_radps = Vec3(rates.number("p"), rates.number("q"), rates.number("r"));
+  }
+  return out;
+}
+
+// The run length must not record more than kMaxRecordedRows rows.
+void checkRecordCount(const IntegrationSpec& integration, double max_time_s) {
+  const double rows = max_time_s / (integration.step_s * integration.record_every);
+  if (rows > kMaxRecordedRows) {
+    throw InputError(integration.loc, "max_time " + fmt(max_time_s) + " s / (step " + fmt(integration.step_s) +
+                                          " s * record_every " + std::to_string(integration.record_every) +
+                                          ") would record " + fmt(rows) + " rows, more than the limit of " +
+                                          fmt(kMaxRecordedRows) + "; raise record_every or step");
+  }
+}
+
+}  // namespace
+
+BuiltScenario buildScenario(const XmlNode& scene, const std::string& path) {
+  BuiltScenario built;
+  ScenarioSpec& spec = built.spec;
+  ScenarioSources& sources = built.sources;
+  const ElementReader root(scene);
+  spec.path = path;
+  spec.title = root.text("title");
+  sources.scene = root.loc();
+  sources.window_open_altitude = root.loc();
+  // Blocks the scene does not write keep their defaults and point at the scene element.
+  spec.sequence.loc = spec.sequence.window.loc = spec.release.loc = spec.atmosphere.loc = root.loc();
+  spec.wind.loc = spec.turbulence.loc = spec.integration.loc = root.loc();
+
+  spec.vehicle = readVehicle(ElementReader(*root.child("vehicle")), sources);
+  for (const XmlNode* p : root.children("parachute")) {
+    sources.parachutes.emplace_back();
+    spec.parachutes.push_back(readParachute(ElementReader(*p), sources.parachutes.back()));
+  }
+  if (const XmlNode* s = root.child("sequence")) spec.sequence = readSequence(ElementReader(*s), sources);
+  if (const XmlNode* r = root.child("release")) {
+    const ElementReader release(*r);
+    spec.release = ReleaseSpec{release.text("strategy"), release.loc()};
+  }
+  if (const XmlNode* a = root.child("atmosphere")) {
+    const ElementReader atm(*a);
+    spec.atmosphere = AtmosphereSpec{atm.text("model"), atm.number("temperature_offset"), atm.number("density_scale"),
+                                     atm.loc()};
+  }
+  if (const XmlNode* w = root.child("wind")) spec.wind = readWind(ElementReader(*w));
+  if (const XmlNode* t = root.child("turbulence")) spec.turbulence = readTurbulence(ElementReader(*t));
+  const ElementReader initial(*root.child("initial"));
+  spec.initial = readInitial(initial);
+  sources.initial_altitude = initial.where("altitude");
+  for (const XmlNode* f : root.children("failure")) {
+    const ElementReader failure(*f);
+    spec.failures.push_back(FailureSpec{failure.text("parachute"), static_cast<int>(failure.integer("index")),
+                                        failure.text("mode"), failure.loc()});
+    sources.failures.push_back(FailureSources{failure.where("parachute"), failure.where("index")});
+  }
+  if (const XmlNode* i = root.child("integration")) {
+    const ElementReader integration(*i);
+    spec.integration = IntegrationSpec{integration.number("step"), static_cast<int>(integration.integer("record_every")),
+                                       integration.loc()};
+  }
+  checkRecordCount(spec.integration, spec.sequence.max_time_s);
+  if (const XmlNode* g = root.child("gravity")) spec.gravity_mps2 = ElementReader(*g).number("value");
+  return built;
+}
+
+}  // namespace chutesim

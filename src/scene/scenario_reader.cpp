@@ -1,0 +1,26 @@
+#include "scene/scenario_reader.h"
+
+#include "scene/grammar_check.h"
+#include "scene/include_merge.h"
+#include "scene/scenario_builder.h"
+#include "scene/scenario_validation.h"
+
+namespace chutesim {
+namespace {
+
+ScenarioSpec readMerged(const XmlNode& scene, const std::string& path) {
+  checkGrammar(scene);
+  BuiltScenario built = buildScenario(scene, path);
+  validateScenario(built);
+  return std::move(built.spec);
+}
+
+}  // namespace
+
+ScenarioSpec readScenario(const std::string& path) { return readMerged(loadMergedScene(path), path); }
+
+ScenarioSpec readScenarioText(const std::string& xml, const std::string& name) {
+  return readMerged(loadMergedSceneText(xml, name), name);
+}
+
+}  // namespace chutesim

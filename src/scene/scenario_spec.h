@@ -1,0 +1,135 @@
+#pragma once
+// What a scene describes, as plain structs in SI units (DESIGN.md convention 1: spec, validate,
+// build). Every field has its default here; the reader fills from XML and records where each
+// block came from, so that later checks can still name file and line.
+//
+// Frames:
+//  - world: local flat-earth East-North-Up, origin on the sea surface; z is altitude.
+//  - structural: the capsule's geometry frame. Origin at the heat-shield nose on the symmetry
+//    axis, +x along the axis toward the apex (so heat-shield-forward flight is alpha_total =
+//    180 deg), +z completing the paper's body axes (eq. 9). Attach points, the CG, the moment
+//    reference point and the mesh are all given in this frame.
+//  - body: structural axes translated to the CG (the inertia is given about the CG in body axes).
+#include <string>
+#include <vector>
+
+#include "aero/atmosphere.h"
+#include "aero/canopy_inflation.h"
+#include "aero/capsule_aero.h"
+#include "aero/dryden_turbulence.h"
+#include "aero/wind_profile.h"
+#include "core/source_loc.h"
+#include "core/vec.h"
+
+namespace chutesim {
+
+struct VehicleSpec {
+  std::string name = "capsule";
+  double mass_kg = 9300.0;
+  Mat3 inertia_kgm2 = Vec3(24000.0, 21000.0, 20500.0).asDiagonal();  // about the CG, body axes
+  CapsuleAeroSpec aero;  // tables, reference area and length, CG and moment reference point
+  std::string mesh;      // mesh asset path (OBJ/STL/...), loaded with assimp; empty = none
+  SourceLoc loc;
+  const Vec3& cg() const { return aero.cg_m; }
+};
+
+enum class ParachuteKind { kDrogue, kMainPilot, kMain };
+
+// What starts a parachute's deployment.
+enum class DeployTrigger {
+  kAltitude,   // drogue mortar: capsule altitude below deploy_altitude_m
+  kRelease,    // main pilot mortar: at the physical drogue release
+  kExtraction, // main: extracted by its pilot (bag extraction when the pilot riser goes taut)
+};
+
+struct RiserSpec {
+  double length_m = 30.0;            // unstretched, attach point to canopy confluence
+  double stiffness_Npm = 40000.0;    // k of the whole riser (EA / L)
+  double damping_Nspm = 2000.0;      // c of the whole riser
+  SourceLoc loc;
+};
+
+struct ParachuteSpec {
+  std::string name;                  // unique: "drogue", "main_pilot", "main"
+  ParachuteKind kind = ParachuteKind::kDrogue;
+  std::vector<Vec3> attach_m;        // structural frame, one per canopy (count = attach_m.size())
+  RiserSpec riser;
+  double canopy_mass_kg = 36.0;
+  double apparent_mass_coeff = 0.5;  // m_a = k_a rho (pi/6) D_p^3 at full inflation, scaled by inflation
+  double nominal_diameter_m = 7.0;   // D0
+  double inflated_diameter_ratio = 0.7;  // D_p / D0 of the fully open canopy
+  double packed_drag_area_m2 = 0.1;  // CdS before line stretch (a bag or a packed canopy)
+  std::vector<StageSpec> stages;     // at least one; the last is full open
+  DeployTrigger trigger = DeployTrigger::kAltitude;
+  double deploy_altitude_m = 7620.0;      // for kAltitude
+  double mortar_speed_mps = 30.0;         // ejection speed relative to the capsule
+  Vec3 mortar_direction = Vec3(1, 0, 0);  // structural frame, normalised by the reader
+  // Main only: the bag sits here in the capsule until its pilot extracts it; the pilot riser runs
+  // from the pilot to the bag (pilot riser length = that parachute's riser length).
+  std::string extracted_by;               // name of the pilot parachute, for kExtraction
+  SourceLoc loc;
+};
+
+// State of the capsule at the start of the run (before drogue mortar fire).
+struct InitialStateSpec {
+  double altitude_m = 7800.0;
+  double speed_mps = 190.0;            // air-relative speed
+  double flight_path_rad = -60.0 * kDegToRad;  // of the inertial velocity, negative down
+  double heading_rad = 0.0;            // of the inertial velocity, clockwise from north
+  double alpha_rad = 165.0 * kDegToRad;
+  double beta_rad = 0.0;
+  double bank_rad = 0.0;               // phi of eq. 2
+  Vec3 rates_radps = Vec3::Zero();     // body p, q, r
+  SourceLoc loc;
+};
+
+struct FailureSpec {
+  std::string parachute;  // which parachute kind
+  int index = 0;          // which one of them (0-based)
+  std::string mode = "no_deploy";  // the canopy never leaves the capsule
+  SourceLoc loc;
+};
+
+struct WindowSpec {
+  double open_altitude_m = 2438.4;     // 8000 ft: the window opens below this altitude...
+  double open_min_time_s = 0.0;        // ...and no earlier than this long after drogue mortar fire
+  double length_s = 5.0;               // the window closes this long after it opened
+  SourceLoc loc;
+};
+
+struct SequenceSpec {
+  WindowSpec window;
+  double release_latency_s = 0.070;    // command to cutters (paper III.A)
+  double run_after_release_s = 20.0;   // the run ends this long after the physical release
+  double max_time_s = 400.0;           // a run that has not ended by then is stopped as failed
+  SourceLoc loc;
+};
+
+struct ReleaseSpec {
+  std::string strategy = "time";  // "time": release at window open (the SDR issue adds others)
+  SourceLoc loc;
+};
+
+struct IntegrationSpec {
+  double step_s = 0.002;            // physics step
+  int record_every = 5;             // record every Nth step to timeseries.csv
+  SourceLoc loc;
+};
+
+struct ScenarioSpec {
+  std::string path;  // the top scene file
+  std::string title;
+  VehicleSpec vehicle;
+  std::vector<ParachuteSpec> parachutes;
+  SequenceSpec sequence;
+  ReleaseSpec release;
+  AtmosphereSpec atmosphere;
+  WindSpec wind;
+  TurbulenceSpec turbulence;
+  InitialStateSpec initial;
+  std::vector<FailureSpec> failures;
+  IntegrationSpec integration;
+  double gravity_mps2 = kStandardGravity;
+};
+
+}  // namespace chutesim

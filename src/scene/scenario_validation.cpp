@@ -1,0 +1,133 @@
+#include "scene/scenario_validation.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "core/input_error.h"
+#include "scene/mesh_asset.h"
+
+namespace chutesim {
+namespace {
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+std::string kindName(ParachuteKind k) {
+  switch (k) {
+    case ParachuteKind::kDrogue: return "drogue";
+    case ParachuteKind::kMainPilot: return "main_pilot";
+    case ParachuteKind::kMain: return "main";
+  }
+  return "?";
+}
+
+const ParachuteSpec* findParachute(const ScenarioSpec& spec, const std::string& name) {
+  for (const auto& p : spec.parachutes) {
+    if (p.name == name) return &p;
+  }
+  return nullptr;
+}
+
+std::string parachuteNames(const ScenarioSpec& spec) {
+  std::string out;
+  for (const auto& p : spec.parachutes) out += (out.empty() ? "" : ", ") + p.name;
+  return out;
+}
+
+void checkParachuteSet(const ScenarioSpec& spec, const ScenarioSources& sources) {
+  bool have_drogue = false;
+  for (const auto& p : spec.parachutes) have_drogue = have_drogue || p.kind == ParachuteKind::kDrogue;
+  if (!have_drogue) throw InputError(sources.scene, "the scene needs at least one parachute of kind=\"drogue\"");
+
+  for (std::size_t i = 0; i < spec.parachutes.size(); ++i) {
+    const ParachuteSpec& p = spec.parachutes[i];
+    const ParachuteSources& where = sources.parachutes[i];
+    if (p.kind == ParachuteKind::kMain && p.trigger != DeployTrigger::kExtraction) {
+      throw InputError(where.deploy, "main parachute '" + p.name +
+                                         "' must have trigger=\"extraction\" with extracted_by naming its main_pilot");
+    }
+    if (p.trigger != DeployTrigger::kExtraction) continue;
+    const ParachuteSpec* pilot = findParachute(spec, p.extracted_by);
+    if (pilot == nullptr) {
+      throw InputError(where.extracted_by, "extracted_by '" + p.extracted_by + "' names no parachute (parachutes: " +
+                                               parachuteNames(spec) + ")");
+    }
+    if (pilot->kind != ParachuteKind::kMainPilot) {
+      throw InputError(where.extracted_by, "extracted_by '" + p.extracted_by + "' is a " + kindName(pilot->kind) +
+                                               "; it must name a parachute of kind=\"main_pilot\"");
+    }
+    if (pilot->attach_m.size() != p.attach_m.size()) {
+      throw InputError(where.extracted_by, "'" + p.name + "' has " + std::to_string(p.attach_m.size()) +
+                                               " canopies but its pilot '" + pilot->name + "' has " +
+                                               std::to_string(pilot->attach_m.size()) + "; the counts must match");
+    }
+  }
+}
+
+void checkFailures(const ScenarioSpec& spec, const ScenarioSources& sources) {
+  for (std::size_t i = 0; i < spec.failures.size(); ++i) {
+    const FailureSpec& f = spec.failures[i];
+    const ParachuteSpec* p = findParachute(spec, f.parachute);
+    if (p == nullptr) {
+      throw InputError(sources.failures[i].parachute, "failure parachute '" + f.parachute +
+                                                          "' names no parachute (parachutes: " + parachuteNames(spec) + ")");
+    }
+    const int count = static_cast<int>(p->attach_m.size());
+    if (f.index < 0 || f.index >= count) {
+      throw InputError(sources.failures[i].index, "failure index " + std::to_string(f.index) + " is out of range: '" +
+                                                      p->name + "' has " + std::to_string(count) +
+                                                      " canopies (index 0 to " + std::to_string(count - 1) + ")");
+    }
+  }
+}
+
+void checkAltitudes(const ScenarioSpec& spec, const ScenarioSources& sources) {
+  for (std::size_t i = 0; i < spec.parachutes.size(); ++i) {
+    const ParachuteSpec& p = spec.parachutes[i];
+    if (p.trigger != DeployTrigger::kAltitude) continue;
+    const std::string deploy = "the deploy altitude " + fmt(p.deploy_altitude_m) + " m of '" + p.name + "' (" +
+                               sources.parachutes[i].altitude.file + ":" +
+                               std::to_string(sources.parachutes[i].altitude.line) + ")";
+    if (spec.initial.altitude_m < p.deploy_altitude_m) {
+      throw InputError(sources.initial_altitude,
+                       "initial altitude " + fmt(spec.initial.altitude_m) + " m is below " + deploy);
+    }
+    if (p.kind == ParachuteKind::kDrogue && !(spec.sequence.window.open_altitude_m < p.deploy_altitude_m)) {
+      throw InputError(sources.window_open_altitude, "window open_altitude " +
+                                                         fmt(spec.sequence.window.open_altitude_m) +
+                                                         " m must be below " + deploy);
+    }
+  }
+}
+
+void checkReadable(const std::string& path, const SourceLoc& where, const std::string& what) {
+  std::error_code ec;
+  std::ifstream in(path, std::ios::binary);
+  if (!std::filesystem::is_regular_file(path, ec) || !in) throw InputError(where, "cannot read " + what + " '" + path + "' (missing or unreadable)");
+}
+
+void checkAssets(const ScenarioSpec& spec, const ScenarioSources& sources) {
+  // The CSV contents are the aero module's to check (with its own file:line errors).
+  checkReadable(spec.vehicle.aero.static_alpha_table, sources.static_alpha, "aero table static_alpha");
+  checkReadable(spec.vehicle.aero.static_beta_table, sources.static_beta, "aero table static_beta");
+  checkReadable(spec.vehicle.aero.damping_table, sources.damping, "aero table damping");
+  if (!spec.vehicle.mesh.empty()) {
+    checkReadable(spec.vehicle.mesh, sources.mesh, "mesh");
+    loadMesh(spec.vehicle.mesh, sources.mesh);
+  }
+}
+
+}  // namespace
+
+void validateScenario(const BuiltScenario& built) {
+  checkParachuteSet(built.spec, built.sources);
+  checkFailures(built.spec, built.sources);
+  checkAltitudes(built.spec, built.sources);
+  checkAssets(built.spec, built.sources);
+}
+
+}  // namespace chutesim

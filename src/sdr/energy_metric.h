@@ -1,0 +1,40 @@
+#pragma once
+// The rotational energy metric of the paper, eq. 31, with the sign of eq. 30 so that it is never
+// negative: with C_m_alpha < 0 the potential energy is U = -1/2 q S c C_m_alpha (alpha - alpha_trim)^2.
+// (eq. 31 as printed drops that minus sign; vehicle.md, sign note.)
+// Flight-software rules apply: no allocation, no exceptions, no I/O.
+#include <cmath>
+
+namespace chutesim::sdr {
+
+struct EnergyParams {
+  double reference_area_m2 = 19.87;    // S
+  double reference_length_m = 5.03;    // c
+  double cm_alpha_per_rad = -0.111;    // slope of Cm about the CG at trim (paper II.A)
+  double cn_beta_per_rad = -0.107;     // slope of Cn about the CG at trim (paper II.A)
+  double alpha_trim_rad = 165.0 * 3.14159265358979323846 / 180.0;
+  double beta_trim_rad = 0.295 * 3.14159265358979323846 / 180.0;
+  double iyy_kgm2 = 21000.0;
+  double izz_kgm2 = 20500.0;
+};
+
+// Angle difference wrapped to (-pi, pi], so that alpha = 350 deg is 175 deg from trim, not 185.
+inline double angleFromTrim(double angle_rad, double trim_rad) {
+  constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+  double d = std::fmod(angle_rad - trim_rad, kTwoPi);
+  if (d > 0.5 * kTwoPi) d -= kTwoPi;
+  if (d <= -0.5 * kTwoPi) d += kTwoPi;
+  return d;
+}
+
+// eq. 31 (pitch and yaw axes only), J. qbar in Pa, angles in rad, body rates in rad/s.
+inline double rotationalEnergy(const EnergyParams& p, double qbar_Pa, double alpha_rad, double beta_rad,
+                               double q_radps, double r_radps) {
+  const double qsc = qbar_Pa * p.reference_area_m2 * p.reference_length_m;
+  const double da = angleFromTrim(alpha_rad, p.alpha_trim_rad);
+  const double db = angleFromTrim(beta_rad, p.beta_trim_rad);
+  return -0.5 * qsc * p.cm_alpha_per_rad * da * da + 0.5 * p.iyy_kgm2 * q_radps * q_radps -
+         0.5 * qsc * p.cn_beta_per_rad * db * db + 0.5 * p.izz_kgm2 * r_radps * r_radps;
+}
+
+}  // namespace chutesim::sdr

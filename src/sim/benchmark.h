@@ -1,0 +1,23 @@
+#pragma once
+// Speed of the truth model, measured (never asserted in a test): cost per step of the full world,
+// the real-time factor of one case, and the ratio to a bare Bullet world with the same bodies.
+#include "sim/model.h"
+
+namespace chutesim {
+
+struct BenchReport {
+  long long steps = 0;
+  double sim_time_s = 0;
+  double wall_s = 0;
+  double us_per_step = 0;        // full executive: sequence, aero, risers, Bullet, checks
+  double real_time_factor = 0;   // simulated seconds per wall second
+  int bodies = 0;
+  int risers = 0;
+  double bare_us_per_step = 0;   // Bullet alone: the same bodies, no forces, no risers
+  double ratio_to_bare = 0;
+};
+
+// Flies the scene `repeats` times (best of) and steps the bare world as many steps.
+BenchReport benchmarkScene(const Model& model, int repeats);
+
+}  // namespace chutesim

@@ -1,0 +1,40 @@
+#pragma once
+// One parachute of a kind at run time: its phase, its body and riser in the physics world, its
+// inflation and its apparent mass.
+#include <string>
+
+#include "aero/canopy_inflation.h"
+#include "core/vec.h"
+#include "scene/scenario_spec.h"
+
+namespace chutesim {
+
+enum class CanopyPhase {
+  kStowed,    // in the capsule
+  kFailed,    // never leaves the capsule (failure mode no_deploy)
+  kDeploying, // mortar fired or bag extracted; lines paying out, packed drag only
+  kInflating, // line stretch passed: drag area follows the stages
+  kReleased,  // riser cut (drogue release)
+};
+
+struct Canopy {
+  const ParachuteSpec* spec = nullptr;
+  int index = 0;            // which one of its kind
+  std::string label;        // e.g. "drogue_1" (1-based in names, as analysts count)
+  CanopyPhase phase = CanopyPhase::kStowed;
+  Vec3 attach_body = Vec3::Zero();  // capsule body axes, from the CG
+  int body = -1;            // physics handle, -1 until it exists
+  int riser = -1;           // riser to the capsule (for a pilot: to the capsule, then to its bag)
+  CanopyInflation inflation;
+  double drag_area_m2 = 0;
+  double apparent_mass_kg = 0;
+  double peak_tension_N = 0;
+  double peak_tension_time_s = 0;
+  int pilot = -1;           // main: index of its pilot among the canopies
+};
+
+// Apparent (added) mass of the air the canopy carries: k_a rho (pi/6) D_p^3, with the projected
+// diameter D_p growing as the square root of the drag area (inflation fraction f): D_p = D_p,full sqrt(f).
+double apparentMass(const ParachuteSpec& spec, double density_kgpm3, double inflation_fraction);
+
+}  // namespace chutesim

@@ -1,0 +1,169 @@
+#include "sim/derived_quantities.h"
+
+#include <cmath>
+#include <functional>
+#include <optional>
+
+#include "aero/atmosphere.h"
+#include "core/air_angles.h"
+
+namespace chutesim {
+namespace {
+
+using Fn = std::function<double(double)>;
+
+// Bisection to 1e-12 rad on a bracket where f changes sign.
+double bisect(const Fn& f, double lo, double hi) {
+  double flo = f(lo);
+  for (int i = 0; i < 200 && hi - lo > 1e-12; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    const double fm = f(mid);
+    if ((fm < 0) == (flo < 0)) {
+      lo = mid;
+      flo = fm;
+    } else {
+      hi = mid;
+    }
+  }
+  return 0.5 * (lo + hi);
+}
+
+// The zero of f nearest `from`, scanning outward in steps of `step` (signed) up to `span`, whose
+// slope has the asked sign (-1 stable, +1 unstable).
+std::optional<double> findZero(const Fn& f, double from, double step, double span, int slope_sign) {
+  double a = from;
+  double fa = f(a);
+  for (double travelled = 0; travelled < span; travelled += std::abs(step)) {
+    const double b = a + step;
+    const double fb = f(b);
+    if ((fa < 0) != (fb < 0)) {
+      const double lo = std::min(a, b), hi = std::max(a, b);
+      const double flo = f(lo);
+      const bool rising = flo < 0;
+      if ((rising ? 1 : -1) == slope_sign) return bisect(f, lo, hi);
+    }
+    a = b;
+    fa = fb;
+  }
+  return std::nullopt;
+}
+
+// Stable zero nearest `guess`: scan both ways, keep the closer.
+double stableZeroNear(const Fn& f, double guess, double span) {
+  const double step = 0.25 * kDegToRad;
+  const auto up = findZero(f, guess, step, span, -1);
+  const auto down = findZero(f, guess, -step, span, -1);
+  if (up && down) return std::abs(*up - guess) < std::abs(*down - guess) ? *up : *down;
+  if (up) return *up;
+  if (down) return *down;
+  return guess;
+}
+
+double slopeAt(const Fn& f, double x) {
+  const double h = 0.01 * kDegToRad;  // inside one table cell, so the difference is the cell slope
+  return (f(x + h) - f(x - h)) / (2 * h);
+}
+
+}  // namespace
+
+DerivedQuantities deriveQuantities(const ScenarioSpec& scene, const CapsuleAero& aero) {
+  DerivedQuantities d;
+  const VehicleSpec& v = scene.vehicle;
+  const double s = v.aero.reference_area_m2;
+  const double c = v.aero.reference_length_m;
+  const Atmosphere atmosphere(scene.atmosphere);
+  d.window_altitude_m = scene.sequence.window.open_altitude_m;
+  const AirState air = atmosphere.at(d.window_altitude_m);
+
+  // Deployed drogues: their full-open drag areas, masses and lever arms R = attach - CG.
+  double canopy_mass = 0;
+  std::vector<std::pair<Vec3, double>> arms;  // (R, CdS)
+  for (const ParachuteSpec& p : scene.parachutes) {
+    if (p.kind != ParachuteKind::kDrogue) continue;
+    for (size_t i = 0; i < p.attach_m.size(); ++i) {
+      bool failed = false;
+      for (const FailureSpec& f : scene.failures) failed |= f.parachute == p.name && f.index == static_cast<int>(i);
+      if (failed) continue;
+      const double cds = p.stages.empty() ? 0.0 : p.stages.back().drag_area_m2;
+      arms.emplace_back(p.attach_m[i] - v.cg(), cds);
+      canopy_mass += p.canopy_mass_kg;
+      d.drogue_drag_area_m2 += cds;
+    }
+  }
+  d.drogues = static_cast<int>(arms.size());
+  Vec3 mean_arm = Vec3::Zero();
+  for (const auto& [r, cds] : arms) {
+    d.attach_radius_m += r.norm() / static_cast<double>(arms.size());
+    mean_arm += r / static_cast<double>(arms.size());
+  }
+  // eq. 11-12: R = -|R| [cos a_hang, 0, sin a_hang] in the pitch plane.
+  d.attach_alpha_deg = wrapTwoPi(std::atan2(-mean_arm.z(), -mean_arm.x())) * kRadToDeg;
+
+  // Iterate Mach -> hang -> descent twice; the hang barely moves with Mach.
+  double mach = 0.2;
+  double hang = (d.drogues > 0 ? d.attach_alpha_deg : 165.0) * kDegToRad;
+  const auto riser_moment = [&](double alpha) {  // pitching moment per unit q, eq. 7 and 10
+    const Vec3 drag_dir = -freestreamDirection(alpha, 0.0);
+    double m = 0;
+    for (const auto& [r, cds] : arms) m += r.cross(cds * drag_dir).y();
+    return m;
+  };
+  for (int iter = 0; iter < 3; ++iter) {
+    const Fn cm = [&](double a) { return aero.cmAboutCg(a, mach); };
+    d.trim_alpha_deg = stableZeroNear(cm, 165.0 * kDegToRad, 60.0 * kDegToRad) * kRadToDeg;
+    if (d.drogues > 0) {
+      const Fn total = [&](double a) { return s * c * aero.cmAboutCg(a, mach) + riser_moment(a); };
+      hang = stableZeroNear(total, d.attach_alpha_deg * kDegToRad, 60.0 * kDegToRad);
+    } else {
+      hang = d.trim_alpha_deg * kDegToRad;
+    }
+    // Capsule drag coefficient along the freestream at the hang attitude.
+    const AeroCoefficients k = aero.coefficients(hang, 0.0, mach);
+    const Vec3 u = freestreamDirection(hang, 0.0);
+    const double cd_capsule = -(Vec3(-k.CA, k.CY, -k.CN)).dot(u);
+    const double weight = (v.mass_kg + canopy_mass) * scene.gravity_mps2;
+    d.descent_speed_mps =
+        std::sqrt(2.0 * weight / (air.density_kgpm3 * (d.drogue_drag_area_m2 + s * cd_capsule)));
+    mach = d.descent_speed_mps / air.speed_of_sound_mps;
+  }
+  d.hang_alpha_deg = hang * kRadToDeg;
+  d.mach = mach;
+  d.qbar_Pa = 0.5 * air.density_kgpm3 * d.descent_speed_mps * d.descent_speed_mps;
+
+  const Fn cm = [&](double a) { return aero.cmAboutCg(a, mach); };
+  const Fn cn = [&](double b) { return aero.cnAboutCg(b, mach); };
+  const double trim = d.trim_alpha_deg * kDegToRad;
+  d.cm_alpha_per_rad = slopeAt(cm, trim);
+  const double beta_trim = stableZeroNear(cn, 0.0, 30.0 * kDegToRad);
+  d.trim_beta_deg = beta_trim * kRadToDeg;
+  d.cn_beta_per_rad = slopeAt(cn, beta_trim);
+  const auto low = findZero(cm, trim, -0.25 * kDegToRad, 175.0 * kDegToRad, +1);
+  const auto high = findZero(cm, trim, 0.25 * kDegToRad, 175.0 * kDegToRad, +1);
+  d.stability_limit_low_deg = low ? *low * kRadToDeg : 0.0;
+  d.stability_limit_high_deg = high ? *high * kRadToDeg : 0.0;
+  if (low) {
+    const Fn cm_wrapped = [&](double a) { return aero.cmAboutCg(wrapTwoPi(a), mach); };
+    const auto apex = findZero(cm_wrapped, *low, -0.25 * kDegToRad, 180.0 * kDegToRad, -1);
+    d.apex_trim_alpha_deg = apex ? wrapTwoPi(*apex) * kRadToDeg : 0.0;
+  }
+
+  // eq. 25-26. The paper's A and C with the constant slopes at trim and the equilibrium hang angle.
+  const double q = d.qbar_Pa;
+  const double ixx = v.inertia_kgm2(0, 0), iyy = v.inertia_kgm2(1, 1), izz = v.inertia_kgm2(2, 2);
+  const auto periods = [&](double cds, double alpha_ref, double* t_alpha, double* t_beta) {
+    const double qcr = q * cds * d.attach_radius_m;
+    const double a = qcr / iyy - q * s * c * d.cm_alpha_per_rad / iyy;
+    const double cc = qcr * std::pow(std::sin(alpha_ref), 2) / ixx +
+                      qcr * std::pow(std::cos(alpha_ref), 2) / izz +
+                      q * s * c * d.cn_beta_per_rad * std::cos(alpha_ref) / izz;
+    *t_alpha = a > 0 ? 2 * kPi / std::sqrt(a) : INFINITY;
+    *t_beta = cc > 0 ? 2 * kPi / std::sqrt(cc) : INFINITY;
+  };
+  // Under the drogues the beta equation is linearised about the hang angle (eq. 24); in free flight
+  // about the trim, where no riser holds the vehicle.
+  periods(d.drogue_drag_area_m2, hang, &d.period_alpha_s, &d.period_beta_s);
+  periods(0.0, trim, &d.period_free_alpha_s, &d.period_free_beta_s);
+  return d;
+}
+
+}  // namespace chutesim

@@ -1,0 +1,26 @@
+#pragma once
+// The read-only model of a scene (DESIGN.md convention 4): the spec plus everything loaded or
+// derived from it. Built once, shared by every case and strategy that flies it; never changes while
+// a case runs.
+#include "aero/atmosphere.h"
+#include "aero/capsule_aero.h"
+#include "aero/wind_profile.h"
+#include "scene/scenario_spec.h"
+#include "sdr/energy_metric.h"
+#include "sim/derived_quantities.h"
+
+namespace chutesim {
+
+struct Model {
+  ScenarioSpec scene;
+  CapsuleAero aero;
+  Atmosphere atmosphere;
+  WindProfile wind;
+  DerivedQuantities derived;
+  sdr::EnergyParams energy;  // eq. 31 parameters from the same tables the truth model flies
+};
+
+// Loads the aero tables and derives the rest; throws InputError for bad tables.
+Model buildModel(const ScenarioSpec& scene);
+
+}  // namespace chutesim

@@ -1,0 +1,141 @@
+#include "sim/run_outputs.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "sim/number_format.h"
+
+namespace chutesim {
+namespace {
+
+std::ofstream openOut(const std::string& path) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  return out;
+}
+
+// JSON string with the escapes JSON requires.
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    switch (ch) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(ch) < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x", ch);
+          out += buf;
+        } else {
+          out += ch;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+// A JSON number; JSON has no NaN or infinity, so those become null.
+std::string num(double v) { return std::isfinite(v) ? formatNumber(v) : "null"; }
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char ch : s) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return out + "\"";
+}
+
+}  // namespace
+
+void writeEventsCsv(const CaseResult& r, const std::string& path) {
+  std::ofstream out = openOut(path);
+  out << "t_s,event,subject,alt_m,detail\n";
+  for (const Event& e : r.events) {
+    out << formatNumber(e.t_s) << ',' << csvField(e.name) << ',' << csvField(e.subject) << ','
+        << formatNumber(e.altitude_m) << ',' << csvField(e.detail) << '\n';
+  }
+}
+
+std::string summaryJson(const CaseResult& r, const Model& m) {
+  std::string j = "{\n";
+  const auto field = [&](const std::string& key, const std::string& value, bool last = false) {
+    j += "  " + quoted(key) + ": " + value + (last ? "\n" : ",\n");
+  };
+  field("scene", quoted(m.scene.path));
+  field("strategy", quoted(r.strategy));
+  field("seed", std::to_string(r.seed));
+  field("outcome", quoted(std::string(outcomeName(r.outcome))));
+  field("diagnostic", quoted(r.diagnostic));
+  field("steps", std::to_string(r.steps));
+  field("step_s", num(m.scene.integration.step_s));
+  field("end_time_s", num(r.end_time_s));
+  field("window_open_time_s", num(r.window_open_time_s));
+  field("window_open_altitude_m", num(r.window_open_altitude_m));
+  field("release_command_time_s", num(r.release_command_time_s));
+  field("release_time_s", num(r.release_time_s));
+  field("release_altitude_m", num(r.release_altitude_m));
+  field("release_state", "{\"alpha_deg\": " + num(r.release_alpha_deg) + ", \"beta_deg\": " + num(r.release_beta_deg) +
+                             ", \"alpha_total_deg\": " + num(r.release_alpha_total_deg) + ", \"p_dps\": " +
+                             num(r.release_p_dps) + ", \"q_dps\": " + num(r.release_q_dps) + ", \"r_dps\": " +
+                             num(r.release_r_dps) + ", \"qbar_Pa\": " + num(r.release_qbar_Pa) +
+                             ", \"speed_mps\": " + num(r.release_speed_mps) + "}");
+  field("energy_at_release_J", num(r.energy_at_release_J));
+  field("min_alpha_total_deg", num(r.min_alpha_total_deg));
+  field("min_alpha_total_time_s", num(r.min_alpha_total_time_s));
+  field("apex_forward", r.apex_forward ? "true" : "false");
+  field("bag_extraction_time_s", num(r.bag_extraction_time_s));
+  field("alpha_at_bag_extraction_deg", num(r.alpha_at_bag_extraction_deg));
+  field("beta_at_bag_extraction_deg", num(r.beta_at_bag_extraction_deg));
+  field("main_inflation_start_s", num(r.main_inflation_start_s));
+  field("main_inflation_reached", r.main_inflation_reached ? "true" : "false");
+  field("free_flight_s", num(r.free_flight_s));
+  std::string peaks = "{";
+  for (size_t i = 0; i < r.peak_tension.size(); ++i) {
+    peaks += (i ? ", " : "") + quoted(r.peak_tension[i].name) + ": " + num(r.peak_tension[i].tension_N);
+  }
+  field("peak_riser_tension_N", peaks + "}");
+  field("wall_time_s", num(r.wall_time_s), true);
+  return j + "}\n";
+}
+
+void writeSummaryJson(const CaseResult& r, const Model& m, const std::string& path) {
+  std::ofstream out = openOut(path);
+  out << summaryJson(r, m);
+}
+
+void printSummaryTable(const CaseResult& r, const Model& m, std::ostream& out) {
+  char line[160];
+  const auto row = [&](const char* name, double value, const char* unit) {
+    std::snprintf(line, sizeof line, "  %-34s %12.3f %s\n", name, value, unit);
+    out << line;
+  };
+  out << "chutesim run: " << m.scene.path << "  strategy " << r.strategy << "  seed " << r.seed << "\n";
+  out << "  outcome                            " << outcomeName(r.outcome)
+      << (r.diagnostic.empty() ? "" : "  (" + r.diagnostic + ")") << "\n";
+  row("window open", r.window_open_time_s, "s");
+  row("release command", r.release_command_time_s, "s");
+  row("release (physical)", r.release_time_s, "s");
+  row("release altitude", r.release_altitude_m, "m");
+  row("alpha / beta at release", r.release_alpha_deg, "deg");
+  row("", r.release_beta_deg, "deg");
+  row("energy at release (eq. 31)", r.energy_at_release_J, "J");
+  row("bag extraction", r.bag_extraction_time_s, "s");
+  row("alpha at bag extraction", r.alpha_at_bag_extraction_deg, "deg");
+  row("beta at bag extraction", r.beta_at_bag_extraction_deg, "deg");
+  row("main first-stage inflation", r.main_inflation_start_s, "s");
+  row("free flight, release to main", r.free_flight_s, "s");
+  row("min total AoA (eq. 32)", r.min_alpha_total_deg, "deg");
+  out << "  apex forward (< 90 deg)            " << (r.apex_forward ? "YES" : "no") << "\n";
+  for (const RiserPeak& p : r.peak_tension) {
+    std::snprintf(line, sizeof line, "  peak tension %-21s %12.1f N at %.3f s\n", p.name.c_str(), p.tension_N, p.time_s);
+    out << line;
+  }
+  std::snprintf(line, sizeof line, "  %lld steps of %.4f s, %.2f s wall, %.1fx real time\n", r.steps,
+                m.scene.integration.step_s, r.wall_time_s, r.wall_time_s > 0 ? r.end_time_s / r.wall_time_s : 0.0);
+  out << line;
+}
+
+}  // namespace chutesim

@@ -1,0 +1,18 @@
+#pragma once
+// The files a run leaves in its output folder besides timeseries.csv: events.csv and summary.json,
+// and the summary table printed for a person.
+#include <ostream>
+#include <string>
+
+#include "sim/case_result.h"
+#include "sim/model.h"
+
+namespace chutesim {
+
+void writeEventsCsv(const CaseResult& result, const std::string& path);
+// summary.json: the case record. Keys carry their units.
+std::string summaryJson(const CaseResult& result, const Model& model);
+void writeSummaryJson(const CaseResult& result, const Model& model, const std::string& path);
+void printSummaryTable(const CaseResult& result, const Model& model, std::ostream& out);
+
+}  // namespace chutesim

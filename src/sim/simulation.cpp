@@ -1,0 +1,485 @@
+#include "sim/simulation.h"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "aero/dryden_turbulence.h"
+#include "core/air_angles.h"
+#include "physics/physics_world.h"
+#include "sim/canopy.h"
+#include "sim/number_format.h"
+
+namespace chutesim {
+namespace {
+
+long long ticksFor(double seconds, double h) { return std::llround(seconds / h); }
+
+// A stream seed per component, derived from the case seed (DESIGN.md convention 7): the
+// splitmix64 finaliser of seed ^ a fixed tag.
+std::uint64_t componentSeed(std::uint64_t seed, std::uint64_t tag) {
+  std::uint64_t z = seed ^ (tag * 0x9E3779B97F4A7C15ULL);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+constexpr std::uint64_t kTurbulenceTag = 1;
+
+// Body-to-world attitude that puts the air-relative velocity at (alpha, beta) with bank phi about
+// it (eq. 2). The freestream frame has x along the velocity and z toward the local down, as far as
+// the velocity allows.
+Quat attitudeFromAirAngles(const Vec3& v_air_world, double alpha, double beta, double phi) {
+  const Vec3 x = v_air_world.normalized();
+  Vec3 down = Vec3(0, 0, -1) - x * x.dot(Vec3(0, 0, -1));
+  if (down.norm() < 1e-6) down = Vec3(0, 1, 0) - x * x.dot(Vec3(0, 1, 0));  // vertical flight
+  const Vec3 z = down.normalized();
+  Mat3 world_from_fs;
+  world_from_fs.col(0) = x;
+  world_from_fs.col(1) = z.cross(x);
+  world_from_fs.col(2) = z;
+  const Mat3 world_from_body = world_from_fs * freestreamToBody(phi, alpha, beta).transpose();
+  return Quat(world_from_body).normalized();
+}
+
+// Canopy inertia: a solid sphere of the inflated radius. Risers attach at the centre of mass, so
+// the canopy's attitude does not feed back on the capsule; the inertia only keeps Bullet well posed.
+Mat3 canopyInertia(const ParachuteSpec& spec, double mass) {
+  const double r = std::max(0.5 * spec.nominal_diameter_m * spec.inflated_diameter_ratio, 0.2);
+  return Mat3::Identity() * (0.4 * mass * r * r);
+}
+
+bool finite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+
+}  // namespace
+
+std::string_view outcomeName(Outcome o) {
+  switch (o) {
+    case Outcome::kCompleted: return "completed";
+    case Outcome::kNumericFault: return "numeric_fault";
+    case Outcome::kTimedOut: return "timed_out";
+  }
+  return "?";
+}
+
+Simulation::Simulation(const Model& model, const RunOptions& options)
+    : m_model(model), m_options(options) {
+  const ScenarioSpec& scene = model.scene;
+  m_h = scene.integration.step_s;
+  const double per_second = std::round(1.0 / m_h);
+  if (std::abs(per_second * m_h - 1.0) < 1e-12) m_ticks_per_second = static_cast<long long>(per_second);
+  m_world = std::make_unique<PhysicsWorld>(scene.gravity_mps2);
+  m_turbulence = std::make_unique<DrydenTurbulence>(scene.turbulence, componentSeed(options.seed, kTurbulenceTag));
+  m_result.seed = options.seed;
+  m_result.strategy = scene.release.strategy;
+
+  // The capsule: inertial velocity from flight-path angle and heading, attitude from the air angles.
+  const InitialStateSpec& init = scene.initial;
+  const Vec3 dir(std::cos(init.flight_path_rad) * std::sin(init.heading_rad),
+                 std::cos(init.flight_path_rad) * std::cos(init.heading_rad), std::sin(init.flight_path_rad));
+  const Vec3 wind = model.wind.at(init.altitude_m);
+  const Vec3 v_air = init.speed_mps * dir;
+  BodyDesc capsule;
+  capsule.mass_kg = scene.vehicle.mass_kg;
+  capsule.inertia_kgm2 = scene.vehicle.inertia_kgm2;
+  capsule.position_m = Vec3(0, 0, init.altitude_m);
+  capsule.orientation = attitudeFromAirAngles(v_air, init.alpha_rad, init.beta_rad, init.bank_rad);
+  capsule.velocity_mps = v_air + wind;
+  capsule.omega_body_radps = init.rates_radps;
+  m_capsule = m_world->addBody(capsule);
+
+  buildCanopies();
+  sampleCapsule();
+
+  if (m_options.sink) {
+    std::vector<std::string> names = {"t_s",      "alt_m",     "x_m",       "y_m",           "vx_mps",
+                                      "vy_mps",   "vz_mps",    "speed_mps", "mach",          "qbar_Pa",
+                                      "alpha_deg", "beta_deg", "alpha_total_deg", "p_dps",   "q_dps",
+                                      "r_dps",    "quat_w",    "quat_x",    "quat_y",        "quat_z",
+                                      "energy_J"};
+    for (const Canopy& c : m_canopies) names.push_back("T_" + c.label + "_N");
+    for (const Canopy& c : m_canopies) names.push_back("CdS_" + c.label + "_m2");
+    m_options.sink->columns(names);
+  }
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::buildCanopies() {
+  const ScenarioSpec& scene = m_model.scene;
+  for (const ParachuteSpec& spec : scene.parachutes) {
+    for (size_t i = 0; i < spec.attach_m.size(); ++i) {
+      Canopy c;
+      c.spec = &spec;
+      c.index = static_cast<int>(i);
+      c.label = spec.name + "_" + std::to_string(i + 1);
+      c.attach_body = spec.attach_m[i] - scene.vehicle.cg();
+      c.inflation = CanopyInflation(spec.stages, spec.nominal_diameter_m, spec.packed_drag_area_m2);
+      c.drag_area_m2 = spec.packed_drag_area_m2;
+      for (const FailureSpec& f : scene.failures) {
+        if (f.parachute == spec.name && f.index == c.index) c.phase = CanopyPhase::kFailed;
+      }
+      m_canopies.push_back(std::move(c));
+    }
+  }
+  // Each main knows its pilot: the pilot of the same index among the parachute it names.
+  for (Canopy& main : m_canopies) {
+    if (main.spec->kind != ParachuteKind::kMain) continue;
+    for (size_t j = 0; j < m_canopies.size(); ++j) {
+      if (m_canopies[j].spec->name == main.spec->extracted_by && m_canopies[j].index == main.index) {
+        main.pilot = static_cast<int>(j);
+      }
+    }
+  }
+}
+
+// Time is the integer tick over the whole number of ticks per second when the step is 1/N s
+// (the usual case), so that 0.002 s steps give t = 62.806 exactly as printed, not 62.806000000000004.
+double Simulation::time() const {
+  if (m_ticks_per_second > 0) return static_cast<double>(m_tick) / static_cast<double>(m_ticks_per_second);
+  return static_cast<double>(m_tick) * m_h;
+}
+
+void Simulation::addEvent(const std::string& name, const std::string& subject, const std::string& detail) {
+  m_result.events.push_back(Event{time(), name, subject, m_sample.altitude(), detail});
+}
+
+void Simulation::sampleCapsule() {
+  const BodyState st = m_world->body(m_capsule);
+  CapsuleSample& s = m_sample;
+  s.t_s = time();
+  s.position_m = st.position_m;
+  s.velocity_mps = st.velocity_mps;
+  s.attitude = st.orientation;
+  s.rates_body_radps = st.omega_body();
+  const AirState air = m_model.atmosphere.at(st.position_m.z());
+  s.density_kgpm3 = air.density_kgpm3;
+  s.speed_of_sound_mps = air.speed_of_sound_mps;
+  const Vec3 air_velocity = st.velocity_mps - (m_model.wind.at(st.position_m.z()) + m_gust);
+  s.air_velocity_body = st.orientation.conjugate() * air_velocity;
+  const AirAngles angles = airAnglesFromBodyVelocity(s.air_velocity_body);
+  s.alpha_rad = angles.alpha_rad;
+  s.beta_rad = angles.beta_rad;
+  s.alpha_total_rad = angles.alpha_total_rad;
+  s.airspeed_mps = angles.speed_mps;
+  s.mach = s.airspeed_mps / air.speed_of_sound_mps;
+  s.qbar_Pa = 0.5 * air.density_kgpm3 * s.airspeed_mps * s.airspeed_mps;
+  s.energy_J = sdr::rotationalEnergy(m_model.energy, s.qbar_Pa, s.alpha_rad, s.beta_rad,
+                                     s.rates_body_radps.y(), s.rates_body_radps.z());
+}
+
+void Simulation::fireMortar(Canopy& c) {
+  // The pack leaves the attach point at the mortar speed relative to the capsule; the capsule takes
+  // the reaction impulse at the same point (momentum is conserved).
+  const BodyState cap = m_world->body(m_capsule);
+  const Vec3 dir = cap.orientation * c.spec->mortar_direction.normalized();
+  BodyDesc pack;
+  pack.mass_kg = c.spec->canopy_mass_kg;
+  pack.inertia_kgm2 = canopyInertia(*c.spec, pack.mass_kg);
+  pack.position_m = cap.pointPosition(c.attach_body);
+  pack.velocity_mps = cap.pointVelocity(c.attach_body) + c.spec->mortar_speed_mps * dir;
+  c.body = m_world->addBody(pack);
+  m_world->applyImpulse(m_capsule, -pack.mass_kg * c.spec->mortar_speed_mps * dir, c.attach_body);
+  const RiserParams riser{c.spec->riser.length_m, c.spec->riser.stiffness_Npm, c.spec->riser.damping_Nspm};
+  c.riser = m_world->addRiser(m_capsule, c.attach_body, c.body, Vec3::Zero(), riser);
+  c.phase = CanopyPhase::kDeploying;
+  addEvent("mortar_fire", c.label);
+  // A pilot's own lines are short: it starts inflating as it leaves the mortar.
+  if (c.spec->kind == ParachuteKind::kMainPilot) {
+    c.inflation.start(time(), m_sample.airspeed_mps);
+    c.phase = CanopyPhase::kInflating;
+  }
+}
+
+void Simulation::extractBag(Canopy& main) {
+  Canopy& pilot = m_canopies[static_cast<size_t>(main.pilot)];
+  const BodyState cap = m_world->body(m_capsule);
+  BodyDesc bag;
+  bag.mass_kg = main.spec->canopy_mass_kg;
+  bag.inertia_kgm2 = canopyInertia(*main.spec, bag.mass_kg);
+  bag.position_m = cap.pointPosition(main.attach_body);
+  bag.velocity_mps = cap.pointVelocity(main.attach_body);
+  main.body = m_world->addBody(bag);
+  // Re-rig: the pilot now pulls the bag; the main riser runs from the capsule to the bag.
+  m_world->removeRiser(pilot.riser);
+  const RiserParams pilot_riser{pilot.spec->riser.length_m, pilot.spec->riser.stiffness_Npm,
+                                pilot.spec->riser.damping_Nspm};
+  pilot.riser = m_world->addRiser(main.body, Vec3::Zero(), pilot.body, Vec3::Zero(), pilot_riser);
+  const RiserParams main_riser{main.spec->riser.length_m, main.spec->riser.stiffness_Npm,
+                               main.spec->riser.damping_Nspm};
+  main.riser = m_world->addRiser(m_capsule, main.attach_body, main.body, Vec3::Zero(), main_riser);
+  main.phase = CanopyPhase::kDeploying;
+  addEvent("bag_extraction", main.label);
+  if (m_result.bag_extraction_time_s < 0) {
+    m_result.bag_extraction_time_s = time();
+    m_result.alpha_at_bag_extraction_deg = m_sample.alpha_rad * kRadToDeg;
+    m_result.beta_at_bag_extraction_deg = m_sample.beta_rad * kRadToDeg;
+  }
+}
+
+void Simulation::commandRelease() {
+  if (m_result.release_command_time_s >= 0) return;
+  m_result.release_command_time_s = time();
+  m_release_tick = m_tick + ticksFor(m_model.scene.sequence.release_latency_s, m_h);
+  addEvent("release_command", "", m_model.scene.release.strategy);
+}
+
+void Simulation::releaseDrogues() {
+  for (Canopy& c : m_canopies) {
+    if (c.spec->kind != ParachuteKind::kDrogue || c.riser < 0) continue;
+    m_world->removeRiser(c.riser);
+    c.phase = CanopyPhase::kReleased;
+  }
+  const CapsuleSample& s = m_sample;
+  m_result.release_time_s = time();
+  m_result.release_altitude_m = s.altitude();
+  m_result.release_alpha_deg = s.alpha_rad * kRadToDeg;
+  m_result.release_beta_deg = s.beta_rad * kRadToDeg;
+  m_result.release_alpha_total_deg = s.alpha_total_rad * kRadToDeg;
+  m_result.release_p_dps = s.rates_body_radps.x() * kRadToDeg;
+  m_result.release_q_dps = s.rates_body_radps.y() * kRadToDeg;
+  m_result.release_r_dps = s.rates_body_radps.z() * kRadToDeg;
+  m_result.release_qbar_Pa = s.qbar_Pa;
+  m_result.release_speed_mps = s.airspeed_mps;
+  m_result.energy_at_release_J = s.energy_J;
+  m_result.min_alpha_total_deg = s.alpha_total_rad * kRadToDeg;
+  m_result.min_alpha_total_time_s = time();
+  addEvent("release", "");
+  m_phase = FlightPhase::kFreeFlight;
+  m_end_tick = m_tick + ticksFor(m_model.scene.sequence.run_after_release_s, m_h);
+  // The main pilots are mortar deployed at release (paper, section I).
+  for (Canopy& c : m_canopies) {
+    if (c.phase == CanopyPhase::kStowed && c.spec->trigger == DeployTrigger::kRelease) fireMortar(c);
+  }
+}
+
+void Simulation::runSequence() {
+  const SequenceSpec& seq = m_model.scene.sequence;
+  const double t = time();
+  for (Canopy& c : m_canopies) {
+    switch (c.phase) {
+      case CanopyPhase::kStowed:
+        if (c.spec->trigger == DeployTrigger::kAltitude && m_sample.altitude() < c.spec->deploy_altitude_m) {
+          fireMortar(c);
+          if (m_drogue_mortar_time_s < 0) {
+            m_drogue_mortar_time_s = t;
+            m_phase = FlightPhase::kDrogueDeploy;
+          }
+        } else if (c.spec->trigger == DeployTrigger::kExtraction && c.pilot >= 0) {
+          const Canopy& pilot = m_canopies[static_cast<size_t>(c.pilot)];
+          if (pilot.riser >= 0 && m_world->riser(pilot.riser).taut) extractBag(c);
+        }
+        break;
+      case CanopyPhase::kDeploying:
+        // Line stretch: the riser reaches its length; the first stage starts filling.
+        if (m_world->riser(c.riser).length_m >= c.spec->riser.length_m) {
+          const BodyState st = m_world->body(c.body);
+          const Vec3 v_rel = st.velocity_mps - (m_model.wind.at(st.position_m.z()) + m_gust);
+          c.inflation.start(t, v_rel.norm());
+          c.phase = CanopyPhase::kInflating;
+          addEvent("line_stretch", c.label);
+          if (c.spec->kind == ParachuteKind::kDrogue && m_phase == FlightPhase::kDrogueDeploy) {
+            m_phase = FlightPhase::kDrogueRide;
+          }
+          if (c.spec->kind == ParachuteKind::kMain && m_result.main_inflation_start_s < 0) {
+            m_result.main_inflation_start_s = t;
+            m_result.main_inflation_reached = true;
+            m_result.free_flight_s = t - m_result.release_time_s;
+            m_phase = FlightPhase::kMainInflation;
+          }
+        }
+        break;
+      default:
+        break;
+    }
+  }
+
+  // The release window opens below its altitude, no earlier than its time after mortar fire.
+  if (m_result.window_open_time_s < 0 && m_drogue_mortar_time_s >= 0 &&
+      m_sample.altitude() < seq.window.open_altitude_m && t - m_drogue_mortar_time_s >= seq.window.open_min_time_s) {
+    m_result.window_open_time_s = t;
+    m_result.window_open_altitude_m = m_sample.altitude();
+    m_window_close_tick = m_tick + ticksFor(seq.window.length_s, m_h);
+    addEvent("window_open", "");
+    if (m_phase == FlightPhase::kDrogueRide || m_phase == FlightPhase::kDrogueDeploy) m_phase = FlightPhase::kWindow;
+    // The time strategy: release at window open (the no-SDR reference).
+    if (m_model.scene.release.strategy == "time") commandRelease();
+  }
+  if (m_tick == m_window_close_tick) {
+    addEvent("window_close", "");
+    if (m_result.release_command_time_s < 0) commandRelease();  // release is forced at window close
+  }
+  if (m_tick == m_release_tick) releaseDrogues();
+}
+
+void Simulation::applyForces() {
+  const double t = time();
+  m_gust = m_turbulence->step(m_h, m_sample.airspeed_mps);
+  // Capsule: table aerodynamics about the CG, from the air-relative velocity (eq. 7 in full).
+  {
+    const BodyState st = m_world->body(m_capsule);
+    const Vec3 v_air = st.velocity_mps - (m_model.wind.at(st.position_m.z()) + m_gust);
+    const AirState air = m_model.atmosphere.at(st.position_m.z());
+    const Wrench w = m_model.aero.loads(st.orientation.conjugate() * v_air, st.omega_body(),
+                                        air.density_kgpm3, air.speed_of_sound_mps);
+    m_world->applyForce(m_capsule, st.orientation * w.force);
+    m_world->applyTorque(m_capsule, st.orientation * w.moment);
+  }
+  // Canopies: drag along their own air-relative velocity (so the attach-point damping of eq. 1
+  // emerges), and the apparent mass of the air they carry.
+  for (Canopy& c : m_canopies) {
+    if (c.body < 0) continue;
+    const BodyState st = m_world->body(c.body);
+    const double alt = st.position_m.z();
+    const AirState air = m_model.atmosphere.at(alt);
+    const Vec3 v_rel = st.velocity_mps - (m_model.wind.at(alt) + m_gust);
+    const double speed = v_rel.norm();
+    const int stage_before = c.inflation.stage();
+    c.drag_area_m2 = c.inflation.dragArea(t, speed);
+    if (c.inflation.stage() != stage_before && stage_before >= 0) {
+      addEvent("disreef", c.label, "stage " + std::to_string(c.inflation.stage() + 1) + " of " +
+                                       std::to_string(c.spec->stages.size()));
+    }
+    Vec3 force = -0.5 * air.density_kgpm3 * speed * c.drag_area_m2 * v_rel;
+    // Entrained air starts at the air's velocity: m dv/dt = F - (dm_a/dt) v_rel.
+    const double ma = c.inflation.started() ? apparentMass(*c.spec, air.density_kgpm3, c.inflation.inflation()) : 0.0;
+    if (ma != c.apparent_mass_kg) {
+      force -= (ma - c.apparent_mass_kg) / m_h * v_rel;
+      c.apparent_mass_kg = ma;
+      const double mass = c.spec->canopy_mass_kg + ma;
+      m_world->setMass(c.body, mass, canopyInertia(*c.spec, mass));
+    }
+    m_world->applyForce(c.body, force);
+  }
+}
+
+void Simulation::updateMetrics() {
+  const double t = time();
+  for (Canopy& c : m_canopies) {
+    if (c.riser < 0 || !m_world->riserActive(c.riser)) continue;
+    const double tension = m_world->riser(c.riser).tension_N;
+    if (tension > c.peak_tension_N) {
+      c.peak_tension_N = tension;
+      c.peak_tension_time_s = t;
+    }
+  }
+  // eq. 32 minimum between release and the start of main first-stage inflation (paper IV.A).
+  if (m_phase == FlightPhase::kFreeFlight) {
+    const double a = m_sample.alpha_total_rad * kRadToDeg;
+    if (a < m_result.min_alpha_total_deg) {
+      m_result.min_alpha_total_deg = a;
+      m_result.min_alpha_total_time_s = t;
+    }
+  }
+}
+
+void Simulation::record() {
+  if (!m_options.sink) return;
+  const CapsuleSample& s = m_sample;
+  m_row.clear();
+  const Vec3 rates = s.rates_body_radps * kRadToDeg;
+  m_row.insert(m_row.end(), {s.t_s, s.altitude(), s.position_m.x(), s.position_m.y(), s.velocity_mps.x(),
+                             s.velocity_mps.y(), s.velocity_mps.z(), s.airspeed_mps, s.mach, s.qbar_Pa,
+                             s.alpha_rad * kRadToDeg, s.beta_rad * kRadToDeg, s.alpha_total_rad * kRadToDeg,
+                             rates.x(), rates.y(), rates.z(), s.attitude.w(), s.attitude.x(), s.attitude.y(),
+                             s.attitude.z(), s.energy_J});
+  for (const Canopy& c : m_canopies) {
+    const bool on = c.riser >= 0 && m_world->riserActive(c.riser);
+    m_row.push_back(on ? m_world->riser(c.riser).tension_N : 0.0);
+  }
+  for (const Canopy& c : m_canopies) m_row.push_back(c.body >= 0 ? c.drag_area_m2 : 0.0);
+  m_options.sink->row(m_row, phaseName(m_phase));
+}
+
+bool Simulation::checkState() {
+  // Every body, every step: finite state and nothing absurd (MuJoCo's mj_checkPos idea).
+  for (int b = 0; b < m_world->bodyCount(); ++b) {
+    const BodyState st = m_world->body(b);
+    std::string name = "capsule";
+    for (const Canopy& c : m_canopies) {
+      if (c.body == b) name = c.label;
+    }
+    const char* what = nullptr;
+    if (!finite(st.position_m) || !finite(st.velocity_mps) || !finite(st.omega_world_radps)) {
+      what = "state is not finite";
+    } else if (st.velocity_mps.norm() > 5000.0) {
+      what = "speed above 5000 m/s";
+    } else if (st.omega_world_radps.norm() > 500.0) {
+      what = "angular rate above 500 rad/s";
+    } else if (st.position_m.z() < -10000.0) {
+      what = "altitude below -10 km";
+    }
+    if (what) {
+      finish(Outcome::kNumericFault, "numeric fault at t = " + std::to_string(time()) + " s: body '" + name + "': " + what);
+      return false;
+    }
+  }
+  return true;
+}
+
+void Simulation::finish(Outcome outcome, const std::string& diagnostic) {
+  m_finished = true;
+  m_result.outcome = outcome;
+  m_result.diagnostic = diagnostic;
+  m_result.steps = m_tick;
+  m_result.end_time_s = time();
+  if (m_result.release_time_s >= 0 && !m_result.main_inflation_reached) {
+    m_result.free_flight_s = time() - m_result.release_time_s;
+  }
+  m_result.apex_forward = m_result.release_time_s >= 0 && m_result.min_alpha_total_deg < 90.0;
+  m_result.peak_tension.clear();
+  for (const Canopy& c : m_canopies) m_result.peak_tension.push_back({c.label, c.peak_tension_N, c.peak_tension_time_s});
+  addEvent("end", "", diagnostic);
+}
+
+void Simulation::step() {
+  if (m_finished) return;
+  if (m_tick % m_model.scene.integration.record_every == 0) record();
+  runSequence();
+  if (m_end_tick >= 0 && m_tick >= m_end_tick) {
+    finish(Outcome::kCompleted, "");
+    return;
+  }
+  if (time() >= m_model.scene.sequence.max_time_s) {
+    finish(Outcome::kTimedOut, "no release and run-out by max_time " + formatNumber(m_model.scene.sequence.max_time_s) + " s");
+    return;
+  }
+  applyForces();
+  m_world->step(m_h);
+  ++m_tick;
+  sampleCapsule();
+  if (!checkState()) return;
+  updateMetrics();
+  if (m_sample.altitude() <= 0.0) finish(Outcome::kCompleted, "reached the sea surface");
+}
+
+CaseResult Simulation::run() {
+  const auto start = std::chrono::steady_clock::now();
+  while (!m_finished) step();
+  m_result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return m_result;
+}
+
+int Simulation::bodyCount() const { return m_world->bodyCount(); }
+
+double Simulation::riserTension(const std::string& label) const {
+  for (const Canopy& c : m_canopies) {
+    if (c.label == label) return c.riser >= 0 && m_world->riserActive(c.riser) ? m_world->riser(c.riser).tension_N : 0.0;
+  }
+  throw std::invalid_argument("no canopy " + label);
+}
+
+double Simulation::canopyDragArea(const std::string& label) const {
+  for (const Canopy& c : m_canopies) {
+    if (c.label == label) return c.drag_area_m2;
+  }
+  throw std::invalid_argument("no canopy " + label);
+}
+
+Vec3 Simulation::canopyPosition(const std::string& label) const {
+  for (const Canopy& c : m_canopies) {
+    if (c.label == label) return c.body >= 0 ? m_world->body(c.body).position_m : Vec3::Constant(NAN);
+  }
+  throw std::invalid_argument("no canopy " + label);
+}
+
+}  // namespace chutesim

@@ -1,0 +1,5 @@
+chutesim_test(core    LIBS chutesim_core)
+chutesim_test(aero    LIBS chutesim_aero chutesim_core)
+chutesim_test(scene   LIBS chutesim_scene chutesim_aero chutesim_core)
+chutesim_test(physics LIBS chutesim_physics chutesim_core PkgConfig::BULLET)
+chutesim_test(sim     LIBS chutesim_sim chutesim_scene chutesim_aero chutesim_core)
