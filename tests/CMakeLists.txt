@@ -3,3 +3,11 @@ chutesim_test(aero    LIBS chutesim_aero chutesim_core)
 chutesim_test(scene   LIBS chutesim_scene chutesim_aero chutesim_core)
 chutesim_test(physics LIBS chutesim_physics chutesim_core PkgConfig::BULLET)
 chutesim_test(sim     LIBS chutesim_sim chutesim_scene chutesim_aero chutesim_core)
+
+# The command line end to end: the issue's "done when" figures, the run's files, determinism through
+# the file writer, bad input, and --help for every verb.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME cli
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_cli.py
+                 $<TARGET_FILE:chutesim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/cli_work)

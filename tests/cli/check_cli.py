@@ -1,0 +1,85 @@
+#!/usr/bin/env python3
+"""End-to-end checks of the chutesim command line, run by ctest.
+
+Usage: check_cli.py CHUTESIM_BINARY SOURCE_DIR WORK_DIR
+Every program is started with an argument vector (never a shell string).
+"""
+import csv
+import json
+import os
+import subprocess
+import sys
+
+chutesim, source, work = sys.argv[1], sys.argv[2], sys.argv[3]
+failures = []
+
+
+def check(condition, what):
+    print(("ok   " if condition else "FAIL ") + what)
+    if not condition:
+        failures.append(what)
+
+
+def run(*args):
+    return subprocess.run([chutesim, *args], cwd=source, capture_output=True, text=True, timeout=300)
+
+
+# The issue's "done when" figures from chutesim info --json on the drogue-failure scene
+# (targets from vehicle.md and the paper: trim 165 +- 1, hang 147 +- 2, Mach 0.15-0.25, T 1.8-2.6 s).
+info = run("info", "--json", "scenes/drogue_failure.xml")
+check(info.returncode == 0, "info --json exits 0")
+d = json.loads(info.stdout)
+check(abs(d["trim_alpha_deg"] - 165.0) <= 1.0, f"trim_alpha_deg {d['trim_alpha_deg']:.3f} within 165 +- 1")
+check(abs(d["hang_alpha_deg"] - 147.0) <= 2.0, f"hang_alpha_deg {d['hang_alpha_deg']:.3f} within 147 +- 2")
+check(0.15 <= d["mach"] <= 0.25, f"mach {d['mach']:.3f} in 0.15-0.25")
+check(1.8 <= d["period_alpha_s"] <= 2.6, f"period_alpha_s {d['period_alpha_s']:.3f} in 1.8-2.6")
+for key in ("trim_beta_deg", "stability_limit_low_deg", "stability_limit_high_deg", "descent_speed_mps",
+            "qbar_Pa", "period_beta_s", "period_free_alpha_s"):
+    check(key in d, f"info reports {key}")
+
+# chutesim run writes the three files with the required columns and keys, into a path with spaces.
+out = os.path.join(work, "run out; with spaces")
+r = run("run", "scenes/drogue_failure.xml", "--out", out, "--seed", "3")
+check(r.returncode == 0, "run exits 0")
+check("release (physical)" in r.stdout and "min total AoA" in r.stdout, "run prints its summary table")
+with open(os.path.join(out, "timeseries.csv"), newline="") as f:
+    header = next(csv.reader(f))
+for col in ("t_s", "alt_m", "speed_mps", "mach", "qbar_Pa", "alpha_deg", "beta_deg", "alpha_total_deg",
+            "p_dps", "q_dps", "r_dps", "phase", "T_drogue_1_N", "T_main_1_N"):
+    check(col in header, f"timeseries.csv has {col}")
+with open(os.path.join(out, "events.csv"), newline="") as f:
+    events = [row["event"] for row in csv.DictReader(f)]
+for ev in ("mortar_fire", "line_stretch", "window_open", "release_command", "release", "bag_extraction", "disreef", "end"):
+    check(ev in events, f"events.csv has {ev}")
+with open(os.path.join(out, "summary.json")) as f:
+    s = json.load(f)
+for key in ("release_time_s", "min_alpha_total_deg", "apex_forward", "alpha_at_bag_extraction_deg",
+            "beta_at_bag_extraction_deg", "peak_riser_tension_N", "energy_at_release_J"):
+    check(key in s, f"summary.json has {key}")
+check(s["energy_at_release_J"] >= 0, "energy at release is not negative (eq. 30 sign)")
+check(abs(s["release_time_s"] - s["window_open_time_s"] - 0.07) < 1e-9, "time strategy releases at window open + latency")
+
+# Determinism through the real file writer: the same seed gives a byte-identical timeseries.csv.
+out2 = os.path.join(work, "run2")
+run("run", "scenes/drogue_failure.xml", "--out", out2, "--seed", "3")
+with open(os.path.join(out, "timeseries.csv"), "rb") as a, open(os.path.join(out2, "timeseries.csv"), "rb") as b:
+    check(a.read() == b.read(), "same scene and seed: byte-identical timeseries.csv")
+
+# Bad input: one line naming file and line, exit code 2, no crash.
+bad = os.path.join(work, "bad.xml")
+with open(bad, "w") as f:
+    f.write('<scene>\n  <include file="%s"/>\n  <vehicle><mass value="-5" unit="kg"/></vehicle>\n</scene>\n'
+            % os.path.join(source, "scenes", "drogue_failure.xml"))
+b = run("validate", bad)
+lines = [l for l in b.stderr.splitlines() if l.strip()]
+check(b.returncode == 2, "validate of a negative mass exits 2")
+check(len(lines) == 1 and "bad.xml:3" in lines[0] and "<mass>" in lines[0], "the error is one line naming file:line and <mass>: " + (lines[0] if lines else ""))
+missing = run("run", os.path.join(work, "no such scene.xml"))
+check(missing.returncode == 2, "a missing scene exits 2")
+check(run("run", "scenes/drogue_failure.xml", "--bogus").returncode == 2, "an unknown option exits 2")
+for verb in ("run", "info", "validate", "bench"):
+    h = run(verb, "--help")
+    check(h.returncode == 0 and "usage: chutesim " + verb in h.stdout, f"{verb} --help")
+
+print(f"cli: {len(failures)} failed" if failures else "cli: all checks passed")
+sys.exit(1 if failures else 0)
