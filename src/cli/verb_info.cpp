@@ -7,7 +7,7 @@
 #include "cli/verbs.h"
 #include "scene/scenario_reader.h"
 #include "sim/model.h"
-#include "sim/number_format.h"
+#include "core/number_format.h"
 
 namespace chutesim::cli {
 

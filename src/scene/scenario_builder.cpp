@@ -5,17 +5,12 @@
 #include <cstdio>
 
 #include "core/input_error.h"
+#include "core/number_format.h"
 #include "scene/attribute_value.h"
 #include "scene/scene_path.h"
 
 namespace chutesim {
 namespace {
-
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 // A path attribute resolved against the file it was written in.
 std::string pathOf(const ElementReader& e, const std::string& name) {
@@ -30,13 +25,13 @@ Mat3 readInertia(const ElementReader& e) {
   j << e.number("xx"), xy, xz, xy, e.number("yy"), yz, xz, yz, e.number("zz");
   const Eigen::SelfAdjointEigenSolver<Mat3> solver(j);
   const Vec3 p = solver.eigenvalues();  // ascending
-  const std::string moments = fmt(p[0]) + ", " + fmt(p[1]) + ", " + fmt(p[2]) + " kg*m^2";
+  const std::string moments = formatNumber(p[0]) + ", " + formatNumber(p[1]) + ", " + formatNumber(p[2]) + " kg*m^2";
   if (!(p[0] > 0.0)) {
     throw InputError(e.loc(), "inertia tensor is not positive definite (principal moments " + moments + ")");
   }
   if (p[0] + p[1] < p[2] * (1.0 - 1e-12)) {
     throw InputError(e.loc(), "principal moments " + moments + " violate the triangle inequality I1 + I2 >= I3 (" +
-                                  fmt(p[0]) + " + " + fmt(p[1]) + " < " + fmt(p[2]) + "): no rigid body has them");
+                                  formatNumber(p[0]) + " + " + formatNumber(p[1]) + " < " + formatNumber(p[2]) + "): no rigid body has them");
   }
   return j;
 }
@@ -160,8 +155,8 @@ WindSpec readWind(const ElementReader& w) {
     const WindPoint point{pt.number("altitude"), pt.number("speed"), pt.number("direction")};
     if (!out.profile.empty() && !(point.altitude_m > out.profile.back().altitude_m)) {
       throw InputError(pt.where("altitude"), "wind point altitudes must be strictly increasing: " +
-                                                 fmt(point.altitude_m) + " m follows " +
-                                                 fmt(out.profile.back().altitude_m) + " m (line " +
+                                                 formatNumber(point.altitude_m) + " m follows " +
+                                                 formatNumber(out.profile.back().altitude_m) + " m (line " +
                                                  std::to_string(previous->loc.line) + ")");
     }
     out.profile.push_back(point);
@@ -207,10 +202,10 @@ InitialStateSpec readInitial(const ElementReader& i) {
 void checkRecordCount(const IntegrationSpec& integration, double max_time_s) {
   const double rows = max_time_s / (integration.step_s * integration.record_every);
   if (rows > kMaxRecordedRows) {
-    throw InputError(integration.loc, "max_time " + fmt(max_time_s) + " s / (step " + fmt(integration.step_s) +
+    throw InputError(integration.loc, "max_time " + formatNumber(max_time_s) + " s / (step " + formatNumber(integration.step_s) +
                                           " s * record_every " + std::to_string(integration.record_every) +
-                                          ") would record " + fmt(rows) + " rows, more than the limit of " +
-                                          fmt(kMaxRecordedRows) + "; raise record_every or step");
+                                          ") would record " + formatNumber(rows) + " rows, more than the limit of " +
+                                          formatNumber(kMaxRecordedRows) + "; raise record_every or step");
   }
 }
 

@@ -5,16 +5,11 @@
 #include <fstream>
 
 #include "core/input_error.h"
+#include "core/number_format.h"
 #include "scene/mesh_asset.h"
 
 namespace chutesim {
 namespace {
-
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 std::string kindName(ParachuteKind k) {
   switch (k) {
@@ -89,16 +84,16 @@ void checkAltitudes(const ScenarioSpec& spec, const ScenarioSources& sources) {
   for (std::size_t i = 0; i < spec.parachutes.size(); ++i) {
     const ParachuteSpec& p = spec.parachutes[i];
     if (p.trigger != DeployTrigger::kAltitude) continue;
-    const std::string deploy = "the deploy altitude " + fmt(p.deploy_altitude_m) + " m of '" + p.name + "' (" +
+    const std::string deploy = "the deploy altitude " + formatNumber(p.deploy_altitude_m) + " m of '" + p.name + "' (" +
                                sources.parachutes[i].altitude.file + ":" +
                                std::to_string(sources.parachutes[i].altitude.line) + ")";
     if (spec.initial.altitude_m < p.deploy_altitude_m) {
       throw InputError(sources.initial_altitude,
-                       "initial altitude " + fmt(spec.initial.altitude_m) + " m is below " + deploy);
+                       "initial altitude " + formatNumber(spec.initial.altitude_m) + " m is below " + deploy);
     }
     if (p.kind == ParachuteKind::kDrogue && !(spec.sequence.window.open_altitude_m < p.deploy_altitude_m)) {
       throw InputError(sources.window_open_altitude, "window open_altitude " +
-                                                         fmt(spec.sequence.window.open_altitude_m) +
+                                                         formatNumber(spec.sequence.window.open_altitude_m) +
                                                          " m must be below " + deploy);
     }
   }

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "sim/number_format.h"
+#include "core/number_format.h"
 
 namespace chutesim {
 

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "sim/number_format.h"
+#include "core/number_format.h"
 
 namespace chutesim {
 namespace {

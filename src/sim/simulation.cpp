@@ -8,7 +8,7 @@
 #include "core/air_angles.h"
 #include "physics/physics_world.h"
 #include "sim/canopy.h"
-#include "sim/number_format.h"
+#include "core/number_format.h"
 
 namespace chutesim {
 namespace {

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "scene_fixture.h"
-#include "sim/number_format.h"
+#include "core/number_format.h"
 #include "sim/simulation.h"
 
 using namespace chutesim;

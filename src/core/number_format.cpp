@@ -1,4 +1,4 @@
-#include "sim/number_format.h"
+#include "core/number_format.h"
 
 #include <charconv>
 #include <cmath>
