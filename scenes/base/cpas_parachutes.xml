@@ -5,9 +5,11 @@
   <parachute name="drogue" kind="drogue">
     <attach x="3.534" y="0.30" z="-1.603" unit="m"/>          <!-- estimate: 3.0 m from the CG, 35.8 deg off +x toward -z: the 147 deg hang angle -->
     <attach x="3.534" y="-0.30" z="-1.603" unit="m"/>         <!-- public: 2 drogues -->
-    <riser length="30.5 m" stiffness="40000 N/m" damping="2000 N*s/m"/>  <!-- public: ~100 ft; stiffness, damping estimate -->
+    <riser length="30.5 m" stiffness="40000 N/m" damping="2000 N*s/m"
+           twist_arm="0.18 m"/>  <!-- public: ~100 ft; stiffness, damping estimate; twist: legs r ~1 m over ~5 m in
+                                      series with lines r ~2.4 m over ~15 m (r^2/L 0.2 and 0.39), estimate -->
     <canopy mass="36 kg" diameter="23 ft" inflated_ratio="0.7" apparent_mass_coeff="0.5"
-            packed_drag_area="0.3 m^2"/>                       <!-- public: 80 lb, 23 ft; ratios estimate -->
+            packed_drag_area="0.3 m^2" spin_damping="0.2"/>    <!-- public: 80 lb, 23 ft; ratios and spin damping estimate -->
     <!-- public: reefed, two stages then full open; drag areas estimate (full ~21 m^2, CD0 ~0.5) -->
     <stage drag_area="7.4 m^2" fill_constant="8"/>
     <stage drag_area="12.6 m^2" delay="8 s" fill_constant="8"/>
@@ -32,9 +34,11 @@
     <attach x="3.20" y="0" z="0.9" unit="m"/>                 <!-- estimate: same points as the pilots -->
     <attach x="3.20" y="-0.77942" z="-0.45" unit="m"/>
     <attach x="3.20" y="0.77942" z="-0.45" unit="m"/>         <!-- public: 3 mains -->
-    <riser length="265 ft" stiffness="30000 N/m" damping="3000 N*s/m"/>  <!-- public: ~265 ft; k, c estimate -->
+    <riser length="265 ft" stiffness="30000 N/m" damping="3000 N*s/m"
+           twist_arm="0.18 m"/>  <!-- public: ~265 ft; k, c estimate; twist: legs r ~1 m over ~5 m in series with
+                                      lines r ~12 m over ~60 m, estimate -->
     <canopy mass="140 kg" diameter="116 ft" inflated_ratio="0.7"
-            packed_drag_area="1.0 m^2"/>                       <!-- public: 310 lb, 116 ft ringsail; rest estimate -->
+            packed_drag_area="1.0 m^2" spin_damping="0.2"/>    <!-- public: 310 lb, 116 ft ringsail; rest estimate -->
     <!-- public: two reefed stages then full open; drag areas estimate (800 m^2: 25 ft/s on three mains) -->
     <stage drag_area="80 m^2" fill_time="1.0 s"/>           <!-- estimate: reefed so the first-stage load stays near 130 kN per main -->
     <stage drag_area="250 m^2" delay="6 s" fill_time="1.5 s"/>

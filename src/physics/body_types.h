@@ -35,12 +35,19 @@ struct RiserParams {
   double length_m = 1.0;
   double stiffness_Npm = 1.0;
   double damping_Nspm = 0.0;
+  // Twist: a riser of several legs or lines resists relative rotation of its ends about its axis
+  // like a multifilar pendulum, with torsional stiffness k_t = T r^2 / L (T the tension, r the
+  // spread of the legs, L their length). twist_arm_m is the effective r^2 / L of the whole riser;
+  // 0 makes the riser a free swivel.
+  double twist_arm_m = 0.0;
 };
 
 struct RiserState {
   double tension_N = 0.0;  // applied over the last step (the impulse divided by the step)
   double length_m = 0.0;   // current distance between the attach points
   bool taut = false;
+  double twist_rad = 0.0;        // accumulated relative rotation of end B about the axis
+  double twist_torque_Nm = 0.0;  // restoring torque over the last step
   Vec3 end_a_m = Vec3::Zero();  // world positions of the two ends
   Vec3 end_b_m = Vec3::Zero();
 };

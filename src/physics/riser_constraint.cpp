@@ -37,8 +37,13 @@ void RiserConstraint::prepare(btScalar h) {
   m_length = d.length();
   m_tension = 0;
   m_impulse = 0;
+  m_twist_torque = 0;
+  m_twist_impulse = 0;
   if (m_length <= btScalar(1e-9)) return;  // coincident ends: no axis, and certainly slack
   m_axis = d / m_length;
+  // The twist accumulates whether or not the riser is taut (a slack riser keeps its turns).
+  const btScalar twist_rate = m_axis.dot(b.getAngularVelocity() - a.getAngularVelocity());
+  m_twist += h * twist_rate;
 
   const btVector3 dv = (b.getLinearVelocity() + b.getAngularVelocity().cross(m_rb)) -
                        (a.getLinearVelocity() + a.getAngularVelocity().cross(m_ra));
@@ -55,33 +60,57 @@ void RiserConstraint::prepare(btScalar h) {
   const btScalar tension = (k * stretch + kc * (stretch_rate + h * a_ext)) / (1 + kc * h * w);
   m_tension = std::max<btScalar>(tension, 0);
   m_impulse = m_tension * h;
+
+  const btScalar kt = m_tension * m_params.twist_arm_m;
+  if (kt > 0) {
+    const btScalar wt = m_axis.dot(a.getInvInertiaTensorWorld() * m_axis) + m_axis.dot(b.getInvInertiaTensorWorld() * m_axis);
+    m_twist_torque = kt * (m_twist + h * twist_rate) / (1 + kt * h * h * wt);
+    m_twist_impulse = m_twist_torque * h;
+  }
 }
 
 void RiserConstraint::getInfo1(btConstraintInfo1* info) {
-  info->m_numConstraintRows = m_impulse > 0 ? 1 : 0;
+  info->m_numConstraintRows = (m_impulse > 0 ? 1 : 0) + (m_twist_impulse != 0 ? 1 : 0);
   info->nub = 0;
 }
 
-void RiserConstraint::getInfo2(btConstraintInfo2* info) {
-  // One row: the impulse pulls A toward B and B toward A along the riser axis.
-  const btVector3 ang_a = m_ra.cross(m_axis);
-  const btVector3 ang_b = -m_rb.cross(m_axis);
+namespace {
+// One constraint row whose impulse is pinned to `impulse` by its limits.
+void pinnedRow(btTypedConstraint::btConstraintInfo2* info, int row, const btVector3& lin_a, const btVector3& ang_a,
+               const btVector3& lin_b, const btVector3& ang_b, btScalar impulse) {
+  const int o = row * info->rowskip;
   for (int i = 0; i < 3; ++i) {
-    info->m_J1linearAxis[i] = m_axis[i];
-    info->m_J1angularAxis[i] = ang_a[i];
-    info->m_J2linearAxis[i] = -m_axis[i];
-    info->m_J2angularAxis[i] = ang_b[i];
+    info->m_J1linearAxis[o + i] = lin_a[i];
+    info->m_J1angularAxis[o + i] = ang_a[i];
+    if (info->m_J2linearAxis) info->m_J2linearAxis[o + i] = lin_b[i];
+    if (info->m_J2angularAxis) info->m_J2angularAxis[o + i] = ang_b[i];
   }
-  info->m_constraintError[0] = 0;
-  info->cfm[0] = 0;
-  info->m_lowerLimit[0] = m_impulse;
-  info->m_upperLimit[0] = m_impulse;
+  info->m_constraintError[row * info->rowskip] = 0;
+  info->cfm[row * info->rowskip] = 0;
+  info->m_lowerLimit[row * info->rowskip] = impulse;
+  info->m_upperLimit[row * info->rowskip] = impulse;
+}
+}  // namespace
+
+void RiserConstraint::getInfo2(btConstraintInfo2* info) {
+  int row = 0;
+  // Tension: the impulse pulls A toward B and B toward A along the riser axis.
+  if (m_impulse > 0) {
+    pinnedRow(info, row++, m_axis, m_ra.cross(m_axis), -m_axis, -m_rb.cross(m_axis), m_impulse);
+  }
+  // Twist: equal and opposite torques about the axis, turning A toward B's rotation.
+  if (m_twist_impulse != 0) {
+    const btVector3 zero(0, 0, 0);
+    pinnedRow(info, row++, zero, m_axis, zero, -m_axis, m_twist_impulse);
+  }
 }
 
 RiserState RiserConstraint::state() const {
   RiserState s;
   s.tension_N = m_tension;
   s.taut = m_tension > 0;
+  s.twist_rad = m_twist;
+  s.twist_torque_Nm = m_twist_torque;
   const btRigidBody& a = getRigidBodyA();
   const btRigidBody& b = getRigidBodyB();
   const btVector3 pa = a.getCenterOfMassPosition() + a.getWorldTransform().getBasis() * m_pivot_a;

@@ -9,6 +9,11 @@
 //   de'/dt = de/dt + h (a_ext - w T),  e' = e + h de'/dt,  T = k e' + c de'/dt
 //   =>  T = [k e + (k h + c)(de/dt + h a_ext)] / (1 + (k h + c) h w),   T := max(T, 0)
 // which stays stable for any k at any step (the explicit spring chatters at high stiffness).
+//
+// Twist (a second row, angular only): the relative rotation theta of B about the axis is restored by
+// k_t = T * twist_arm (multifilar pendulum, T r^2 / L), in the same backward-Euler form:
+//   tau = k_t (theta + h dtheta/dt) / (1 + k_t h^2 w_t),  w_t = u.(I_A^-1 + I_B^-1) u
+// so a slack riser carries no torque and keeps its twist.
 #include <btBulletDynamicsCommon.h>
 
 #include "physics/body_types.h"
@@ -41,6 +46,9 @@ class RiserConstraint : public btTypedConstraint {
   btScalar m_length = 0;
   btScalar m_tension = 0;
   btScalar m_impulse = 0;
+  btScalar m_twist = 0;          // rad, accumulated
+  btScalar m_twist_torque = 0;   // N m
+  btScalar m_twist_impulse = 0;  // N m s
 };
 
 }  // namespace chutesim

@@ -139,14 +139,20 @@ std::vector<ElementRule> buildRules() {
   rules.push_back({"riser", "Riser from the attach point to the canopy confluence.",
                    {quantity("length", D::kLength, "Unstretched length.").req().gt(0),
                     quantity("stiffness", D::kStiffness, "Stiffness of the whole riser (EA/L).").req().gt(0),
-                    quantity("damping", D::kDamping, "Damping of the whole riser.").req().ge(0)},
+                    quantity("damping", D::kDamping, "Damping of the whole riser.").req().ge(0),
+                    quantity("twist_arm", D::kLength,
+                             "Effective r^2/L of the legs or lines: twist stiffness k_t = T * twist_arm; 0 = swivel.")
+                        .def("0").ge(0)},
                    {}});
   rules.push_back({"canopy", "Canopy properties.",
                    {quantity("mass", D::kMass, "Canopy mass.").req().gt(0),
                     quantity("apparent_mass_coeff", D::kNone, "k_a of m_a = k_a rho (pi/6) D_p^3.").def("0.5").ge(0),
                     quantity("diameter", D::kLength, "Nominal diameter D0.").req().gt(0),
                     quantity("inflated_ratio", D::kNone, "D_p / D0 when fully open.").def("0.7").gt(0).le(1),
-                    quantity("packed_drag_area", D::kArea, "CdS before line stretch.").def("0.1").ge(0)},
+                    quantity("packed_drag_area", D::kArea, "CdS before line stretch.").def("0.1").ge(0),
+                    quantity("spin_damping", D::kNone,
+                             "C_spin of the canopy's spin damping torque 1/4 rho V CdS D_p^2 C_spin omega_axis.")
+                        .def("0").ge(0)},
                    {}});
   rules.push_back({"stage",
                    "One inflation or reefing stage. LIST, in order; the last is full open. Fill time is "

@@ -84,7 +84,8 @@ ParachuteSpec readParachute(const ElementReader& p, ParachuteSources& sources) {
   for (const XmlNode* a : p.children("attach")) out.attach_m.push_back(ElementReader(*a).xyz());
 
   const ElementReader riser(*p.child("riser"));
-  out.riser = RiserSpec{riser.number("length"), riser.number("stiffness"), riser.number("damping"), riser.loc()};
+  out.riser = RiserSpec{riser.number("length"), riser.number("stiffness"), riser.number("damping"),
+                        riser.number("twist_arm"), riser.loc()};
 
   const ElementReader canopy(*p.child("canopy"));
   out.canopy_mass_kg = canopy.number("mass");
@@ -92,6 +93,7 @@ ParachuteSpec readParachute(const ElementReader& p, ParachuteSources& sources) {
   out.nominal_diameter_m = canopy.number("diameter");
   out.inflated_diameter_ratio = canopy.number("inflated_ratio");
   out.packed_drag_area_m2 = canopy.number("packed_drag_area");
+  out.spin_damping = canopy.number("spin_damping");
 
   for (const XmlNode* s : p.children("stage")) {
     const ElementReader st(*s);

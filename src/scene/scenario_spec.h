@@ -46,6 +46,7 @@ struct RiserSpec {
   double length_m = 30.0;            // unstretched, attach point to canopy confluence
   double stiffness_Npm = 40000.0;    // k of the whole riser (EA / L)
   double damping_Nspm = 2000.0;      // c of the whole riser
+  double twist_arm_m = 0.0;          // r^2 / L of its legs or lines: k_t = T twist_arm (0 = swivel)
   SourceLoc loc;
 };
 
@@ -59,6 +60,7 @@ struct ParachuteSpec {
   double nominal_diameter_m = 7.0;   // D0
   double inflated_diameter_ratio = 0.7;  // D_p / D0 of the fully open canopy
   double packed_drag_area_m2 = 0.1;  // CdS before line stretch (a bag or a packed canopy)
+  double spin_damping = 0.0;         // C_spin: torque 1/4 rho V CdS D_p^2 C_spin omega about the canopy axis
   std::vector<StageSpec> stages;     // at least one; the last is full open
   DeployTrigger trigger = DeployTrigger::kAltitude;
   double deploy_altitude_m = 7620.0;      // for kAltitude

@@ -48,6 +48,10 @@ Mat3 canopyInertia(const ParachuteSpec& spec, double mass) {
   return Mat3::Identity() * (0.4 * mass * r * r);
 }
 
+RiserParams riserParams(const ParachuteSpec& spec) {
+  return RiserParams{spec.riser.length_m, spec.riser.stiffness_Npm, spec.riser.damping_Nspm, spec.riser.twist_arm_m};
+}
+
 bool finite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
 
 }  // namespace
@@ -179,8 +183,7 @@ void Simulation::fireMortar(Canopy& c) {
   pack.velocity_mps = cap.pointVelocity(c.attach_body) + c.spec->mortar_speed_mps * dir;
   c.body = m_world->addBody(pack);
   m_world->applyImpulse(m_capsule, -pack.mass_kg * c.spec->mortar_speed_mps * dir, c.attach_body);
-  const RiserParams riser{c.spec->riser.length_m, c.spec->riser.stiffness_Npm, c.spec->riser.damping_Nspm};
-  c.riser = m_world->addRiser(m_capsule, c.attach_body, c.body, Vec3::Zero(), riser);
+  c.riser = m_world->addRiser(m_capsule, c.attach_body, c.body, Vec3::Zero(), riserParams(*c.spec));
   c.phase = CanopyPhase::kDeploying;
   addEvent("mortar_fire", c.label);
   // A pilot's own lines are short: it starts inflating as it leaves the mortar.
@@ -201,12 +204,8 @@ void Simulation::extractBag(Canopy& main) {
   main.body = m_world->addBody(bag);
   // Re-rig: the pilot now pulls the bag; the main riser runs from the capsule to the bag.
   m_world->removeRiser(pilot.riser);
-  const RiserParams pilot_riser{pilot.spec->riser.length_m, pilot.spec->riser.stiffness_Npm,
-                                pilot.spec->riser.damping_Nspm};
-  pilot.riser = m_world->addRiser(main.body, Vec3::Zero(), pilot.body, Vec3::Zero(), pilot_riser);
-  const RiserParams main_riser{main.spec->riser.length_m, main.spec->riser.stiffness_Npm,
-                               main.spec->riser.damping_Nspm};
-  main.riser = m_world->addRiser(m_capsule, main.attach_body, main.body, Vec3::Zero(), main_riser);
+  pilot.riser = m_world->addRiser(main.body, Vec3::Zero(), pilot.body, Vec3::Zero(), riserParams(*pilot.spec));
+  main.riser = m_world->addRiser(m_capsule, main.attach_body, main.body, Vec3::Zero(), riserParams(*main.spec));
   main.phase = CanopyPhase::kDeploying;
   addEvent("bag_extraction", main.label);
   if (m_result.bag_extraction_time_s < 0) {
@@ -349,6 +348,14 @@ void Simulation::applyForces() {
       m_world->setMass(c.body, mass, canopyInertia(*c.spec, mass));
     }
     m_world->applyForce(c.body, force);
+    // Spin damping about the canopy's axis (its relative wind): the air resists a spinning canopy,
+    // so the twist the risers pass to it is taken out of the system.
+    if (c.spec->spin_damping > 0 && speed > 0 && c.inflation.started()) {
+      const Vec3 axis = v_rel / speed;
+      const double dp = c.spec->nominal_diameter_m * c.spec->inflated_diameter_ratio * std::sqrt(c.inflation.inflation());
+      const double coeff = 0.25 * air.density_kgpm3 * speed * c.drag_area_m2 * dp * dp * c.spec->spin_damping;
+      m_world->applyTorque(c.body, -coeff * st.omega_world_radps.dot(axis) * axis);
+    }
   }
 }
 

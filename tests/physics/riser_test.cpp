@@ -92,3 +92,39 @@ TEST_CASE("riser: undamped bounce period matches 2 pi sqrt(m/k) while taut") {
   // adds about h / (10 periods) = 5e-5 s. 1e-3 relative covers both with margin.
   CHECK(period == doctest::Approx(expected).epsilon(1e-3));
 }
+
+TEST_CASE("riser twist: a hanging bob twists like a multifilar pendulum, k_t = T r^2/L") {
+  // Torsion pendulum: period 2 pi sqrt(I / k_t) with k_t = m g * twist_arm.
+  const RiserParams params{25.0, 40000.0, 2000.0, 0.2};
+  const double h = 0.001;
+  // Spin the bob about the riser (vertical) axis at 0.1 rad/s: a small twist amplitude.
+  Pendulum q;
+  BodyDesc anchor;
+  anchor.mass_kg = 0.0;
+  anchor.position_m = Vec3(0, 0, 1000);
+  q.anchor = q.world.addBody(anchor);
+  BodyDesc bob;
+  bob.mass_kg = 100.0;
+  bob.inertia_kgm2 = Vec3(10.0, 10.0, 4.0).asDiagonal();  // 4 kg m^2 about the riser axis (z)
+  bob.position_m = Vec3(0, 0, 1000 - params.length_m - 100.0 * 9.80665 / params.stiffness_Npm);
+  bob.omega_body_radps = Vec3(0, 0, 0.1);
+  q.bob = q.world.addBody(bob);
+  q.riser = q.world.addRiser(q.anchor, Vec3::Zero(), q.bob, Vec3::Zero(), params);
+  double prev = 0;
+  std::vector<double> crossings;  // downward zero crossings of the twist rate
+  for (int i = 0; i < static_cast<int>(20.0 / h); ++i) {
+    q.world.step(h);
+    const double rate = q.world.body(q.bob).omega_world_radps.z();
+    if (i > 0 && prev > 0 && rate <= 0) crossings.push_back((i + prev / (prev - rate)) * h);
+    prev = rate;
+  }
+  REQUIRE(crossings.size() >= 4);
+  const double period = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+  const double expected = 2.0 * kPi * std::sqrt(4.0 / (100.0 * 9.80665 * params.twist_arm_m));
+  MESSAGE("twist period " << period << " s, expected " << expected << " s");
+  // Backward Euler shifts the frequency by O((w h)^2) ~ 5e-5 and the crossing interpolation by
+  // about h / cycles; 1e-3 relative covers both. The twist never exceeds the undamped amplitude
+  // omega0 / w_n (backward Euler only dissipates); 1 % for the discrete peak.
+  CHECK(period == doctest::Approx(expected).epsilon(1e-3));
+  CHECK(std::abs(q.world.riser(q.riser).twist_rad) < 0.1 / std::sqrt(100.0 * 9.80665 * 0.2 / 4.0) * 1.01);
+}

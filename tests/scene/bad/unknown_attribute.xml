@@ -1,4 +1,4 @@
-<!-- expect: 5: <riser>: attribute 'stifness' is not allowed (allowed: length, stiffness, damping, unit) -->
+<!-- expect: 5: <riser>: attribute 'stifness' is not allowed (allowed: length, stiffness, damping, twist_arm, unit) -->
 <scene>
   <include file="../data/base_ok.xml"/>
   <parachute name="drogue">
