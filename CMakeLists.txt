@@ -16,6 +16,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
                     -ffp-contract=off -fno-fast-math)
 
+# Sanitizers: -DCHUTESIM_SANITIZE=address,undefined builds everything instrumented, and any report
+# aborts (no recovery), so a test that trips one fails.
+set(CHUTESIM_SANITIZE "" CACHE STRING "Comma-separated sanitizers (address,undefined) for every target")
+if(CHUTESIM_SANITIZE)
+  add_compile_options(-fsanitize=${CHUTESIM_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${CHUTESIM_SANITIZE})
+endif()
+
 find_package(PkgConfig REQUIRED)
 # Double-precision Bullet: flags and libs must come from the same module (engine-notes.md).
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)

@@ -9,6 +9,8 @@
 // sandbox decelerates below 40 km, where the standard itself has M = M0 exactly.
 #include "aero/atmosphere.h"
 
+#include "core/number_format.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -56,6 +58,10 @@ Atmosphere::Atmosphere(const AtmosphereSpec& spec) : m_spec(spec) {}
 
 AirState Atmosphere::at(double geometric_altitude_m) const {
   const double z = std::clamp(geometric_altitude_m, kMinAltitudeM, kMaxAltitudeM);
+  if (z != geometric_altitude_m) {
+    m_out_of_range("atmosphere: altitude " + formatNumber(geometric_altitude_m) +
+                   " m is outside the US 1976 model's -5 to 86 km; the nearest end is used (warned once)");
+  }
   const double h = geopotentialAltitude(z);
 
   // The layer whose base is the highest at or below H; the first layer extends below sea level.

@@ -2,6 +2,7 @@
 // U.S. Standard Atmosphere, 1976 (NOAA-S/T 76-1562), geometric altitude in, air state out.
 #include <string>
 
+#include "core/log.h"
 #include "core/source_loc.h"
 
 namespace chutesim {
@@ -28,6 +29,7 @@ class Atmosphere {
 
  private:
   AtmosphereSpec m_spec;
+  WarnOnce m_out_of_range;
 };
 
 }  // namespace chutesim

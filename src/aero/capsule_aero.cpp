@@ -1,5 +1,7 @@
 #include "aero/capsule_aero.h"
 
+#include "core/number_format.h"
+
 #include <cmath>
 #include <sstream>
 
@@ -19,12 +21,6 @@ constexpr double kAlphaPeriodDeg = 360.0;
 // Relative tolerance for "the 360 deg row repeats the 0 deg row": the generator writes 12 significant
 // digits, and an identical row is what it writes, so anything above print round-off is a wrong table.
 constexpr double kPeriodicRowTolerance = 1e-9;
-
-std::string formatNumber(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
 
 // Checks that a table's first axis lies inside [lo, hi] (degrees), naming the file and column.
 void checkAxisRange(const GridTable& t, const std::string& column, double lo, double hi) {
@@ -225,6 +221,12 @@ Wrench CapsuleAero::loads(const Vec3& v_air_body, const Vec3& omega_body, double
   const double speed = v_air_body.norm();
   if (!(speed > 0.0)) return w;  // no air-relative motion, no load
   const double mach = speed_of_sound_mps > 0.0 ? speed / speed_of_sound_mps : 0.0;
+  // Below the lowest table Mach the flow is incompressible and clamping is right; above the highest,
+  // the tables do not cover the flight, which an analyst must hear about.
+  if (mach > m_alpha.axis(1).back()) {
+    m_mach_above_tables("capsule aero: Mach " + formatNumber(mach) + " is above the tables' highest Mach " +
+                        formatNumber(m_alpha.axis(1).back()) + " (" + m_alpha.name() + "); held at that Mach (warned once)");
+  }
   const double qbar = 0.5 * density_kgpm3 * speed * speed;
   const double s_ref = m_spec.reference_area_m2;
   const double c_ref = m_spec.reference_length_m;

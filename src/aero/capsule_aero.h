@@ -30,6 +30,7 @@
 #include <string>
 
 #include "aero/grid_table.h"
+#include "core/log.h"
 #include "core/source_loc.h"
 #include "core/vec.h"
 
@@ -84,6 +85,7 @@ class CapsuleAero {
   GridTable m_alpha;
   GridTable m_beta;
   GridTable m_damping;
+  WarnOnce m_mach_above_tables;
 
   // Static force F / (q S) and MRP moment M_mrp / (q S c) in body axes for the unit air-relative velocity
   // direction v_hat (see the header comment); no allocation.

@@ -9,6 +9,8 @@
 #include <string_view>
 
 #include "core/input_error.h"
+#include "core/input_file.h"
+#include "core/number_format.h"
 
 namespace chutesim {
 
@@ -64,22 +66,11 @@ std::string quoted(std::string_view s) {
   return out;
 }
 
-std::string formatNumber(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
 }  // namespace
 
 GridTable GridTable::load(const std::string& path, const std::vector<std::string>& axes,
                           const std::vector<std::string>& values) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(SourceLoc{path, 0, ""}, "cannot open table file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(SourceLoc{path, 0, ""}, "cannot read table file");
-  return parse(text.str(), path, axes, values);
+  return parse(readInputFile(path, SourceLoc{}, "table file", kMaxTableFileBytes), path, axes, values);
 }
 
 GridTable GridTable::parse(const std::string& text, const std::string& name,

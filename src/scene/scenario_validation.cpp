@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/input_error.h"
+#include "core/input_file.h"
 #include "core/number_format.h"
 #include "scene/mesh_asset.h"
 
@@ -99,10 +100,11 @@ void checkAltitudes(const ScenarioSpec& spec, const ScenarioSources& sources) {
   }
 }
 
-void checkReadable(const std::string& path, const SourceLoc& where, const std::string& what) {
-  std::error_code ec;
+void checkReadable(const std::string& path, const SourceLoc& where, const std::string& what,
+                   std::size_t max_bytes = kMaxTableFileBytes) {
+  checkInputFile(path, where, what, max_bytes);
   std::ifstream in(path, std::ios::binary);
-  if (!std::filesystem::is_regular_file(path, ec) || !in) throw InputError(where, "cannot read " + what + " '" + path + "' (missing or unreadable)");
+  if (!in) throw InputError(where, "cannot read " + what + " '" + path + "' (missing or unreadable)");
 }
 
 void checkAssets(const ScenarioSpec& spec, const ScenarioSources& sources) {
@@ -111,7 +113,7 @@ void checkAssets(const ScenarioSpec& spec, const ScenarioSources& sources) {
   checkReadable(spec.vehicle.aero.static_beta_table, sources.static_beta, "aero table static_beta");
   checkReadable(spec.vehicle.aero.damping_table, sources.damping, "aero table damping");
   if (!spec.vehicle.mesh.empty()) {
-    checkReadable(spec.vehicle.mesh, sources.mesh, "mesh");
+    checkReadable(spec.vehicle.mesh, sources.mesh, "mesh", kMaxMeshFileBytes);
     loadMesh(spec.vehicle.mesh, sources.mesh);
   }
 }

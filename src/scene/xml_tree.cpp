@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/input_error.h"
+#include "core/input_file.h"
 
 namespace chutesim {
 namespace {
@@ -84,14 +85,7 @@ XmlNode parseXmlText(const std::string& text, const std::string& file) {
 }
 
 XmlNode parseXmlFile(const std::string& path, const SourceLoc& where) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(where.file.empty() ? SourceLoc{path, 0, ""} : where,
-                     "cannot open scene file '" + path + "'");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseXmlText(text.str(), path);
+  return parseXmlText(readInputFile(path, where, "scene file", kMaxSceneFileBytes), path);
 }
 
 }  // namespace chutesim

@@ -1,5 +1,6 @@
 // U.S. Standard Atmosphere 1976 against the values the standard publishes.
 #include "aero/atmosphere.h"
+#include "strict_test.h"
 
 #include <doctest/doctest.h>
 
@@ -104,8 +105,9 @@ TEST_CASE("atmosphere: layer bases reproduce the published base temperatures and
   }
 }
 
-TEST_CASE("atmosphere: altitude is clamped to [-5 km, 86 km]") {
+TEST_CASE("atmosphere: altitude is clamped to [-5 km, 86 km], with one warning") {
   const Atmosphere atm;
+  test::ExpectWarnings warnings;
   // Clamping returns exactly the end state, so equality is exact.
   CHECK(atm.at(-9000.0).pressure_Pa == atm.at(-5000.0).pressure_Pa);
   CHECK(atm.at(-9000.0).temperature_K == atm.at(-5000.0).temperature_K);
@@ -113,6 +115,9 @@ TEST_CASE("atmosphere: altitude is clamped to [-5 km, 86 km]") {
   CHECK(atm.at(120000.0).temperature_K == atm.at(86000.0).temperature_K);
   // Table I at 86 km: rho = 6.958e-6 kg/m^3 (4 figures: half a unit in the last, relative 7.2e-5).
   CHECK(std::abs(atm.at(86000.0).density_kgpm3 / 6.958e-6 - 1.0) <= 7.2e-5);
+  // Out of range is said once per atmosphere, naming the altitude.
+  REQUIRE(warnings.seen().size() == 1);
+  CHECK(warnings.seen()[0].find("-9000 m is outside") != std::string::npos);
 }
 
 TEST_CASE("atmosphere: temperature offset moves T, keeps p, and density and a follow T") {

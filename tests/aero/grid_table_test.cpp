@@ -167,7 +167,22 @@ TEST_CASE("grid table: an unreadable file is an input error naming it") {
   } catch (const InputError& e) {
     threw = true;
     CHECK(e.where().file == path);
-    CHECK(e.message().find("cannot open") != std::string::npos);
+    CHECK(e.message().find("cannot read table file") != std::string::npos);
   }
   CHECK(threw);
+}
+
+TEST_CASE("grid table: a device or a directory is refused, never read") {
+  // /dev/zero would never end and a directory has no content: both must be refused up front.
+  for (const std::string path : {"/dev/zero", "/"}) {
+    CAPTURE(path);
+    bool threw = false;
+    try {
+      (void)GridTable::load(path, {"alpha_total_deg"}, {"Cmq"});
+    } catch (const InputError& e) {
+      threw = true;
+      CHECK(e.message().find("is not a regular file") != std::string::npos);
+    }
+    CHECK(threw);
+  }
 }

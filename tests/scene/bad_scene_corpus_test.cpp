@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <vector>
 
 #include "scene/scenario_reader.h"
@@ -22,17 +21,30 @@ TEST_CASE("bad scenes: every file in tests/scene/bad fails at the expected line 
   std::sort(files.begin(), files.end());
   REQUIRE(files.size() >= 25);  // the corpus cannot silently vanish
 
-  const std::regex expect_re(R"(^<!-- expect: (\d+): (.+) -->\s*$)");
+  // Parses "<!-- expect: LINE: substring -->" into its two parts; false if the line has another form.
+  const auto parseExpect = [](std::string text, int* line, std::string* substring) {
+    const std::string head = "<!-- expect: ", tail = " -->";
+    while (!text.empty() && (text.back() == ' ' || text.back() == '\r' || text.back() == '\t')) text.pop_back();
+    if (text.rfind(head, 0) != 0 || text.size() < head.size() + tail.size() ||
+        text.compare(text.size() - tail.size(), tail.size(), tail) != 0) {
+      return false;
+    }
+    const std::string body = text.substr(head.size(), text.size() - head.size() - tail.size());
+    const size_t colon = body.find(": ");
+    if (colon == std::string::npos || colon == 0 || body.find_first_not_of("0123456789") != colon) return false;
+    *line = std::stoi(body.substr(0, colon));
+    *substring = body.substr(colon + 2);
+    return !substring->empty();
+  };
   for (const auto& file : files) {
     const std::string path = file.string();
     CAPTURE(path);
     std::ifstream in(path);
     std::string first;
     std::getline(in, first);
-    std::smatch m;
-    REQUIRE_MESSAGE(std::regex_match(first, m, expect_re), "first line must be <!-- expect: LINE: substring -->");
-    const int line = std::stoi(m[1].str());
-    const std::string substring = m[2].str();
+    int line = 0;
+    std::string substring;
+    REQUIRE_MESSAGE(parseExpect(first, &line, &substring), "first line must be <!-- expect: LINE: substring -->");
 
     const auto e = test::inputErrorOf([&] { readScenario(path); });
     REQUIRE_MESSAGE(e.has_value(), "no InputError");

@@ -1,0 +1,4 @@
+<!-- expect: 3: is not a regular file -->
+<scene>
+  <include file="/dev/zero"/>
+</scene>
