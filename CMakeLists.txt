@@ -24,6 +24,17 @@ if(CHUTESIM_SANITIZE)
   add_link_options(-fsanitize=${CHUTESIM_SANITIZE})
 endif()
 
+# Fuzzing (clang only): -DCHUTESIM_FUZZ=ON instruments everything for coverage with ASan and UBSan
+# and builds the libFuzzer targets of tests/fuzz (tools/fuzz.sh runs them).
+option(CHUTESIM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+if(CHUTESIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CHUTESIM_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(PkgConfig REQUIRED)
 # Double-precision Bullet: flags and libs must come from the same module (engine-notes.md).
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
@@ -45,6 +56,14 @@ file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cp
 add_executable(chutesim ${CLI_SOURCES})
 target_link_libraries(chutesim PRIVATE chutesim_sim chutesim_scene chutesim_aero chutesim_core)
 target_compile_definitions(chutesim PRIVATE CHUTESIM_VERSION="${PROJECT_VERSION}")
+
+if(CHUTESIM_FUZZ)
+  foreach(target scene_reader aero_table)
+    add_executable(fuzz_${target} tests/fuzz/${target}_fuzz.cpp)
+    target_link_libraries(fuzz_${target} PRIVATE chutesim_scene chutesim_aero chutesim_core)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

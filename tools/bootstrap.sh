@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One-command set-up for a fresh Debian 12 machine (run as root, or with sudo available):
 #   bash tools/bootstrap.sh run    install packages, build Release, fly scenes/drogue_failure.xml
-#   bash tools/bootstrap.sh test   install packages, build Release, run the whole test suite
+#   bash tools/bootstrap.sh test   install packages, run the whole test suite twice: in the Release
+#                                  build and in the ASan+UBSan build (build-san)
 # Packages are installed only when one is missing, so a second call costs only the build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -35,4 +36,8 @@ if [ "$mode" = run ]; then
   ./build/chutesim run scenes/drogue_failure.xml --out out/drogue_failure
 else
   ctest --test-dir build --output-on-failure -j "$jobs"
+  # The same suite with AddressSanitizer and UndefinedBehaviorSanitizer; any report aborts the test.
+  cmake -S . -B build-san -DCMAKE_BUILD_TYPE=Release -DCHUTESIM_SANITIZE=address,undefined
+  cmake --build build-san -j "$jobs"
+  ctest --test-dir build-san --output-on-failure -j "$jobs"
 fi

@@ -76,12 +76,30 @@ DeployTrigger triggerOf(const std::string& s) {
   return DeployTrigger::kAltitude;
 }
 
+// Resource limits on list elements: far above any real system, low enough that no scene can ask
+// for unbounded work or memory (a million canopies, a billion wind points).
+constexpr std::size_t kMaxParachuteKinds = 16;
+constexpr std::size_t kMaxCanopiesPerKind = 16;
+constexpr std::size_t kMaxStages = 16;
+constexpr std::size_t kMaxWindPoints = 10000;
+constexpr std::size_t kMaxFailures = 64;
+
+// The children of a tag, refused at the first one past the limit.
+std::vector<const XmlNode*> limitedChildren(const ElementReader& element, const std::string& tag, std::size_t limit) {
+  std::vector<const XmlNode*> out = element.children(tag);
+  if (out.size() > limit) {
+    throw InputError(out[limit]->loc, "more than " + std::to_string(limit) + " <" + tag +
+                                          "> elements here; that is the limit");
+  }
+  return out;
+}
+
 ParachuteSpec readParachute(const ElementReader& p, ParachuteSources& sources) {
   ParachuteSpec out;
   out.name = p.text("name");
   out.kind = kindOf(p.text("kind"));
   out.loc = p.loc();
-  for (const XmlNode* a : p.children("attach")) out.attach_m.push_back(ElementReader(*a).xyz());
+  for (const XmlNode* a : limitedChildren(p, "attach", kMaxCanopiesPerKind)) out.attach_m.push_back(ElementReader(*a).xyz());
 
   const ElementReader riser(*p.child("riser"));
   out.riser = RiserSpec{riser.number("length"), riser.number("stiffness"), riser.number("damping"),
@@ -95,7 +113,7 @@ ParachuteSpec readParachute(const ElementReader& p, ParachuteSources& sources) {
   out.packed_drag_area_m2 = canopy.number("packed_drag_area");
   out.spin_damping = canopy.number("spin_damping");
 
-  for (const XmlNode* s : p.children("stage")) {
+  for (const XmlNode* s : limitedChildren(p, "stage", kMaxStages)) {
     const ElementReader st(*s);
     out.stages.push_back(StageSpec{st.number("drag_area"), st.number("fill_time"), st.number("fill_constant"),
                                    st.number("fill_exponent"), st.number("delay"), st.loc()});
@@ -152,7 +170,7 @@ WindSpec readWind(const ElementReader& w) {
   out.shear_per_s = w.number("shear");
   out.loc = w.loc();
   const XmlNode* previous = nullptr;
-  for (const XmlNode* p : w.children("point")) {
+  for (const XmlNode* p : limitedChildren(w, "point", kMaxWindPoints)) {
     const ElementReader pt(*p);
     const WindPoint point{pt.number("altitude"), pt.number("speed"), pt.number("direction")};
     if (!out.profile.empty() && !(point.altitude_m > out.profile.back().altitude_m)) {
@@ -227,7 +245,7 @@ BuiltScenario buildScenario(const XmlNode& scene, const std::string& path) {
   spec.wind.loc = spec.turbulence.loc = spec.integration.loc = root.loc();
 
   spec.vehicle = readVehicle(ElementReader(*root.child("vehicle")), sources);
-  for (const XmlNode* p : root.children("parachute")) {
+  for (const XmlNode* p : limitedChildren(root, "parachute", kMaxParachuteKinds)) {
     sources.parachutes.emplace_back();
     spec.parachutes.push_back(readParachute(ElementReader(*p), sources.parachutes.back()));
   }
@@ -246,7 +264,7 @@ BuiltScenario buildScenario(const XmlNode& scene, const std::string& path) {
   const ElementReader initial(*root.child("initial"));
   spec.initial = readInitial(initial);
   sources.initial_altitude = initial.where("altitude");
-  for (const XmlNode* f : root.children("failure")) {
+  for (const XmlNode* f : limitedChildren(root, "failure", kMaxFailures)) {
     const ElementReader failure(*f);
     spec.failures.push_back(FailureSpec{failure.text("parachute"), static_cast<int>(failure.integer("index")),
                                         failure.text("mode"), failure.loc()});

@@ -416,7 +416,7 @@ bool Simulation::checkState() {
       what = "altitude below -10 km";
     }
     if (what) {
-      finish(Outcome::kNumericFault, "numeric fault at t = " + std::to_string(time()) + " s: body '" + name + "': " + what);
+      finish(Outcome::kNumericFault, "numeric fault at t = " + formatNumber(time()) + " s: body '" + name + "': " + what);
       return false;
     }
   }

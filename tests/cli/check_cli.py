@@ -77,6 +77,43 @@ check(len(lines) == 1 and "bad.xml:3" in lines[0] and "<mass>" in lines[0], "the
 missing = run("run", os.path.join(work, "no such scene.xml"))
 check(missing.returncode == 2, "a missing scene exits 2")
 check(run("run", "scenes/drogue_failure.xml", "--bogus").returncode == 2, "an unknown option exits 2")
+# A NaN injected in an aero-table entry stops the run before it starts, naming the table and line.
+import shutil
+tables = os.path.join(work, "nan tables")
+os.makedirs(tables, exist_ok=True)
+for name in ("static_alpha.csv", "static_beta.csv", "damping.csv"):
+    shutil.copy(os.path.join(source, "assets", "aero", name), tables)
+with open(os.path.join(tables, "damping.csv")) as f:
+    rows = f.read().splitlines()
+data_lines = [i for i, l in enumerate(rows) if l and not l.startswith("#")]
+bad_line = data_lines[40]  # a data row well inside the table
+rows[bad_line] = rows[bad_line].split(",")[0] + ",nan"
+with open(os.path.join(tables, "damping.csv"), "w") as f:
+    f.write("\n".join(rows) + "\n")
+nan_scene = os.path.join(work, "nan_table.xml")
+with open(nan_scene, "w") as f:
+    f.write('<scene>\n  <include file="%s"/>\n  <vehicle><aero static_alpha="%s" static_beta="%s" damping="%s"/></vehicle>\n</scene>\n'
+            % (os.path.join(source, "scenes", "drogue_failure.xml"), os.path.join(tables, "static_alpha.csv"),
+               os.path.join(tables, "static_beta.csv"), os.path.join(tables, "damping.csv")))
+n = run("run", nan_scene, "--out", os.path.join(work, "nan_run"))
+err = [l for l in n.stderr.splitlines() if l.strip()]
+check(n.returncode == 2, f"a NaN table entry exits 2 (got {n.returncode})")
+check(len(err) == 1 and "damping.csv:%d" % (bad_line + 1) in err[0], "the NaN is reported at the table's file and line: " + (err[0] if err else ""))
+
+# A numerical fault (here an absurd mortar speed flings the drogue beyond any physical speed) stops
+# the case with a diagnostic naming the body, records it in summary.json, and exits 3.
+fault_scene = os.path.join(work, "fault.xml")
+with open(fault_scene, "w") as f:
+    f.write('<scene>\n  <include file="%s"/>\n  <parachute name="drogue"><deploy mortar_speed="1e5 m/s"/></parachute>\n</scene>\n'
+            % os.path.join(source, "scenes", "drogue_failure.xml"))
+fault_out = os.path.join(work, "fault_run")
+fr = run("run", fault_scene, "--out", fault_out)
+check(fr.returncode == 3, f"a numerical fault exits 3 (got {fr.returncode})")
+check("drogue_1" in fr.stderr and "speed" in fr.stderr, "the fault names the body and what went wrong: " + fr.stderr.strip())
+with open(os.path.join(fault_out, "summary.json")) as f:
+    fs = json.load(f)
+check(fs["outcome"] == "numeric_fault" and "drogue_1" in fs["diagnostic"], "summary.json records the fault")
+
 for verb in ("run", "info", "validate", "bench"):
     h = run(verb, "--help")
     check(h.returncode == 0 and "usage: chutesim " + verb in h.stdout, f"{verb} --help")
