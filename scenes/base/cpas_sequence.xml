@@ -12,5 +12,5 @@
            alpha="165 deg" beta="0 deg" bank="0 deg">
     <rates p="0" q="0" r="0" unit="deg/s"/>
   </initial>
-  <integration step="2 ms" record_every="5"/>                 <!-- estimate: 500 Hz physics, 100 Hz record -->
+  <integration step="2.5 ms" record_every="4"/>               <!-- estimate: 400 Hz physics (40, 10 and 5 Hz flight software divide it), 100 Hz record -->
 </scene>

@@ -3,6 +3,10 @@
 #include <iostream>
 
 #include "cli/arguments.h"
+#include "cli/progress_bar.h"
+#include "cli/run_overrides.h"
+#include "core/number_format.h"
+#include "sim/oracle.h"
 #include "cli/verbs.h"
 #include "core/input_error.h"
 #include "scene/scenario_reader.h"
@@ -17,28 +21,48 @@ int verbRun(const Args& args) {
   const std::vector<OptionDecl> decls = {
       {"out", true, "output folder (default out/run): timeseries.csv, events.csv, summary.json"},
       {"seed", true, "seed of the case's random streams (turbulence), default 1"},
+      {"strategy", true, "release strategy: time, baseline, modified, predictor, oracle (default: the scene's)"},
+      {"rate", true, "flight-software rate in Hz (default: the scene's, 40)"},
+      {"latency", true, "release latency in s, command to cutters (default: the scene's, 0.07)"},
+      {"nav", true, "navigation: perfect or wind-unaware (default: the scene's)"},
       {"help", false, "this text"},
   };
   const Arguments a(args, decls);
   if (a.has("help")) {
-    std::cout << "usage: chutesim run SCENE [--out DIR] [--seed N]\n\n"
+    std::cout << "usage: chutesim run SCENE [--out DIR] [--seed N] [--strategy S] [--rate HZ] [--latency S]\n"
+                 "                    [--nav perfect|wind-unaware]\n\n"
                  "Flies one case of SCENE from drogue deployment to 20 s (or the scene's run_after_release)\n"
                  "after the drogue release, prints a summary table and writes the run's files.\n\n"
               << optionsHelp(decls);
     return 0;
   }
   if (a.positional().size() != 1) throw UsageError{"needs exactly one SCENE"};
-  const ScenarioSpec scene = readScenario(a.positional()[0]);
+  ScenarioSpec scene = readScenario(a.positional()[0]);
+  applyRunOverrides(a, scene);
   const Model model = buildModel(scene);
   const std::filesystem::path out = a.value("out").value_or("out/run");
   std::filesystem::create_directories(out);
 
-  CsvTimeseriesWriter series((out / "timeseries.csv").string());
   RunOptions options;
   options.seed = a.unsignedValue("seed", 1);
+  // The oracle tries the window on its grid, then the best release is flown again and recorded.
+  if (model.scene.release.strategy == "oracle") {
+    ProgressBar bar("oracle");
+    const OracleResult oracle = runOracle(model, options.seed, model.scene.release.oracle_grid_s,
+                                          [&bar](int done, int total) { bar.update(done, total); });
+    writeOracleCsv(oracle, (out / "oracle.csv").string());
+    if (oracle.best < 0) throw std::runtime_error("oracle: no trial completed");
+    options.release_offset_s = oracle.best_offset_s;
+    std::cout << "oracle: " << oracle.trials.size() << " release times tried every "
+              << formatNumber(model.scene.release.oracle_grid_s) << " s; best "
+              << formatNumber(oracle.best_min_alpha_total_deg) << " deg min total AoA, "
+              << formatNumber(oracle.best_offset_s) << " s after window open (oracle.csv)\n";
+  }
+  CsvTimeseriesWriter series((out / "timeseries.csv").string());
   options.sink = &series;
   Simulation sim(model, options);
-  const CaseResult result = sim.run();
+  CaseResult result = sim.run();
+  if (model.scene.release.strategy == "oracle") result.strategy = "oracle";
   writeEventsCsv(result, (out / "events.csv").string());
   writeSummaryJson(result, model, (out / "summary.json").string());
   printSummaryTable(result, model, std::cout);

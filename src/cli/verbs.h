@@ -11,5 +11,6 @@ int verbRun(const Args& args);
 int verbInfo(const Args& args);
 int verbValidate(const Args& args);
 int verbBench(const Args& args);
+int verbPredict(const Args& args);
 
 }  // namespace chutesim::cli

@@ -73,6 +73,7 @@ std::vector<ElementRule> buildRules() {
                     {"parachute", C::kNamedRequired},
                     {"sequence", C::kOptional},
                     {"release", C::kOptional},
+                    {"navigation", C::kOptional},
                     {"atmosphere", C::kOptional},
                     {"wind", C::kOptional},
                     {"turbulence", C::kOptional},
@@ -188,8 +189,40 @@ std::vector<ElementRule> buildRules() {
                     quantity("open_min_time", D::kTime, "Earliest opening after drogue mortar fire.").def("0").ge(0),
                     quantity("length", D::kTime, "The window closes this long after it opened.").def("5").gt(0)},
                    {}});
-  rules.push_back({"release", "Drogue release strategy.",
-                   {choice("strategy", {"time"}, "time: release at window open.").def("time")},
+  rules.push_back({"release", "Drogue release strategy: the smart drogue release flight software (src/sdr/README.md).",
+                   {choice("strategy", {"time", "baseline", "modified", "predictor", "oracle"},
+                           "time: at window open; baseline: minimum RSS rate (paper III.A); modified: RSS and pitch "
+                           "rate (III.B); predictor: numeric predictor of the energy minimum (III.C); oracle: the "
+                           "hindsight-optimal release found by trying the window on a grid (analysis only).")
+                        .def("time"),
+                    quantity("rate", D::kFrequency, "Flight-software rate; its period must be a whole number of steps.")
+                        .def("40 Hz").ge(1).le(1000),
+                    quantity("trigger_pct", D::kNone, "RSS-rate percentage below which baseline and modified release.")
+                        .def("35").gt(0).lt(100),
+                    quantity("pitch_band_pct", D::kNone, "Modified: pitch-rate percentage band, +-.").def("50").gt(0).le(100),
+                    choice("pitch_direction", {"decreasing", "increasing"},
+                           "Modified: the direction the pitch rate must be moving (src/sdr/README.md).")
+                        .def("decreasing"),
+                    quantity("fallback_after", D::kTime, "Modified: baseline alone after this long in the window.")
+                        .def("3 s").ge(0),
+                    quantity("predictor_step", D::kTime, "Predictor: RK4 step.").def("0.01 s").ge(0.0005).le(0.1),
+                    integer("predictor_max_steps", "Predictor: bound on the march per frame.").def("2000").ge(10).le(100000),
+                    quantity("latency_estimate", D::kTime,
+                             "Predictor: the latency it biases by; -1 = the sequence's latency.").def("-1 s").ge(-1).le(1),
+                    quantity("oracle_grid", D::kTime, "Oracle: spacing of the release commands tried.")
+                        .def("0.025 s").ge(0.0005).le(1)},
+                   {}});
+  rules.push_back({"navigation", "What the flight software is told (the truth model's state seen through navigation).",
+                   {choice("mode", {"perfect", "wind-unaware"},
+                           "perfect: truth; wind-unaware: air data from the inertial velocity as if there were no "
+                           "wind (paper IV.A), rates from truth.")
+                        .def("wind-unaware"),
+                    quantity("position_error_x", D::kLength, "Constant navigated position error, east.").def("0"),
+                    quantity("position_error_y", D::kLength, "Constant navigated position error, north.").def("0"),
+                    quantity("position_error_z", D::kLength, "Constant navigated position error, up.").def("0"),
+                    quantity("velocity_error_x", D::kVelocity, "Constant navigated velocity error, east.").def("0"),
+                    quantity("velocity_error_y", D::kVelocity, "Constant navigated velocity error, north.").def("0"),
+                    quantity("velocity_error_z", D::kVelocity, "Constant navigated velocity error, up.").def("0")},
                    {}});
   rules.push_back({"atmosphere", "Atmosphere model.",
                    {choice("model", {"us1976"}, "U.S. Standard Atmosphere 1976.").def("us1976"),

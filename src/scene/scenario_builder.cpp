@@ -94,6 +94,26 @@ std::vector<const XmlNode*> limitedChildren(const ElementReader& element, const 
   return out;
 }
 
+// The executive runs on integer ticks (DESIGN.md convention 5): the flight-software period and the
+// oracle's grid must be whole numbers of physics steps.
+void checkRateGroups(const ScenarioSpec& spec) {
+  const double h = spec.integration.step_s;
+  const auto whole = [h](double seconds) {
+    const double n = seconds / h;
+    return std::abs(n - std::round(n)) < 1e-6 * std::max(1.0, n) && std::round(n) >= 1;
+  };
+  const double period = 1.0 / spec.release.rate_hz;
+  if (!whole(period)) {
+    throw InputError(spec.release.loc, "rate " + formatNumber(spec.release.rate_hz) + " Hz: its period " +
+                                           formatNumber(period * 1000) + " ms is not a whole number of " +
+                                           formatNumber(h * 1000) + " ms steps (<integration step>)");
+  }
+  if (spec.release.strategy == "oracle" && !whole(spec.release.oracle_grid_s)) {
+    throw InputError(spec.release.loc, "oracle_grid " + formatNumber(spec.release.oracle_grid_s * 1000) +
+                                           " ms is not a whole number of " + formatNumber(h * 1000) + " ms steps");
+  }
+}
+
 ParachuteSpec readParachute(const ElementReader& p, ParachuteSources& sources) {
   ParachuteSpec out;
   out.name = p.text("name");
@@ -242,6 +262,7 @@ BuiltScenario buildScenario(const XmlNode& scene, const std::string& path) {
   sources.window_open_altitude = root.loc();
   // Blocks the scene does not write keep their defaults and point at the scene element.
   spec.sequence.loc = spec.sequence.window.loc = spec.release.loc = spec.atmosphere.loc = root.loc();
+  spec.navigation.loc = root.loc();
   spec.wind.loc = spec.turbulence.loc = spec.integration.loc = root.loc();
 
   spec.vehicle = readVehicle(ElementReader(*root.child("vehicle")), sources);
@@ -252,7 +273,27 @@ BuiltScenario buildScenario(const XmlNode& scene, const std::string& path) {
   if (const XmlNode* s = root.child("sequence")) spec.sequence = readSequence(ElementReader(*s), sources);
   if (const XmlNode* r = root.child("release")) {
     const ElementReader release(*r);
-    spec.release = ReleaseSpec{release.text("strategy"), release.loc()};
+    ReleaseSpec& rs = spec.release;
+    rs.strategy = release.text("strategy");
+    rs.rate_hz = release.number("rate");
+    rs.trigger_pct = release.number("trigger_pct");
+    rs.pitch_band_pct = release.number("pitch_band_pct");
+    rs.pitch_direction = release.text("pitch_direction");
+    rs.fallback_after_s = release.number("fallback_after");
+    rs.predictor_step_s = release.number("predictor_step");
+    rs.predictor_max_steps = static_cast<int>(release.integer("predictor_max_steps"));
+    rs.latency_estimate_s = release.number("latency_estimate");
+    rs.oracle_grid_s = release.number("oracle_grid");
+    rs.loc = release.loc();
+  }
+  if (const XmlNode* n = root.child("navigation")) {
+    const ElementReader nav(*n);
+    spec.navigation.mode = nav.text("mode") == "perfect" ? NavMode::kPerfect : NavMode::kWindUnaware;
+    spec.navigation.position_error_m =
+        Vec3(nav.number("position_error_x"), nav.number("position_error_y"), nav.number("position_error_z"));
+    spec.navigation.velocity_error_mps =
+        Vec3(nav.number("velocity_error_x"), nav.number("velocity_error_y"), nav.number("velocity_error_z"));
+    spec.navigation.loc = nav.loc();
   }
   if (const XmlNode* a = root.child("atmosphere")) {
     const ElementReader atm(*a);
@@ -276,6 +317,7 @@ BuiltScenario buildScenario(const XmlNode& scene, const std::string& path) {
                                        integration.loc()};
   }
   checkRecordCount(spec.integration, spec.sequence.max_time_s);
+  checkRateGroups(spec);
   if (const XmlNode* g = root.child("gravity")) spec.gravity_mps2 = ElementReader(*g).number("value");
   return built;
 }

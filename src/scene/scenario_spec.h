@@ -108,7 +108,25 @@ struct SequenceSpec {
 };
 
 struct ReleaseSpec {
-  std::string strategy = "time";  // "time": release at window open (the SDR issue adds others)
+  std::string strategy = "time";      // time | baseline | modified | predictor | oracle
+  double rate_hz = 40.0;              // flight-software rate (paper IV.D: 40, 10, 5 Hz)
+  double trigger_pct = 35.0;          // baseline and modified RSS-rate trigger (paper III.A)
+  double pitch_band_pct = 50.0;       // modified pitch-rate band (paper III.B)
+  std::string pitch_direction = "decreasing";
+  double fallback_after_s = 3.0;      // modified: baseline alone after this long in the window
+  double predictor_step_s = 0.01;     // predictor RK4 step
+  int predictor_max_steps = 2000;
+  double latency_estimate_s = -1.0;   // predictor's latency bias; < 0: the sequence's latency
+  double oracle_grid_s = 0.025;       // oracle: spacing of the release commands tried
+  SourceLoc loc;
+};
+
+enum class NavMode { kPerfect, kWindUnaware };
+
+struct NavigationSpec {
+  NavMode mode = NavMode::kWindUnaware;  // the paper's default (IV.A): navigation does not know the wind
+  Vec3 position_error_m = Vec3::Zero();  // constant per case (paper IV.C GPS-loss case), world ENU
+  Vec3 velocity_error_mps = Vec3::Zero();
   SourceLoc loc;
 };
 
@@ -125,6 +143,7 @@ struct ScenarioSpec {
   std::vector<ParachuteSpec> parachutes;
   SequenceSpec sequence;
   ReleaseSpec release;
+  NavigationSpec navigation;
   AtmosphereSpec atmosphere;
   WindSpec wind;
   TurbulenceSpec turbulence;

@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "physics/physics_world.h"
+#include "sdr/predictor_strategy.h"
+#include "sim/flight_software.h"
 #include "sim/simulation.h"
 
 namespace chutesim {
@@ -57,6 +61,74 @@ BenchReport benchmarkScene(const Model& model, int repeats) {
   r.bare_us_per_step = 1e6 * bare / static_cast<double>(std::max<long long>(r.steps, 1));
   r.ratio_to_bare = r.us_per_step / r.bare_us_per_step;
   return r;
+}
+
+namespace {
+// Keeps the recorded rows of the columns it is asked for.
+class CaptureSink : public TimeseriesSink {
+ public:
+  explicit CaptureSink(std::vector<std::string> wanted) : m_wanted(std::move(wanted)) {}
+  void columns(const std::vector<std::string>& names) override {
+    for (const std::string& w : m_wanted) {
+      m_index.push_back(static_cast<int>(std::find(names.begin(), names.end(), w) - names.begin()));
+    }
+  }
+  void row(const std::vector<double>& values, std::string_view) override {
+    std::vector<double> r;
+    for (int i : m_index) r.push_back(values[static_cast<size_t>(i)]);
+    rows.push_back(std::move(r));
+  }
+  std::vector<std::vector<double>> rows;
+
+ private:
+  std::vector<std::string> m_wanted;
+  std::vector<int> m_index;
+};
+}  // namespace
+
+PredictorBench benchmarkPredictor(const Model& model) {
+  PredictorBench b;
+  CaptureSink sink({"t_s", "nav_alpha_deg", "nav_beta_deg", "p_dps", "q_dps", "r_dps", "nav_qbar_Pa", "speed_mps"});
+  RunOptions options;
+  options.sink = &sink;
+  options.release_offset_s = model.scene.sequence.window.length_s;  // ride the whole window
+  const CaseResult r = Simulation(model, options).run();
+  sdr::PredictorStrategy predictor(predictorParams(model));
+  b.period_s = 1.0 / model.scene.release.rate_hz;
+  const double open = r.window_open_time_s, length = model.scene.sequence.window.length_s;
+  std::vector<double> all, at_start;
+  for (const std::vector<double>& row : sink.rows) {
+    if (row[0] < open || row[0] >= open + length) continue;
+    sdr::NavState nav;
+    nav.t_s = row[0];
+    nav.alpha_rad = row[1] * kDegToRad;
+    nav.beta_rad = row[2] * kDegToRad;
+    nav.p_radps = row[3] * kDegToRad;
+    nav.q_radps = row[4] * kDegToRad;
+    nav.r_radps = row[5] * kDegToRad;
+    nav.qbar_Pa = row[6];
+    nav.vinf_mps = row[7];
+    nav.window.open = true;
+    nav.window.time_since_open_s = row[0] - open;
+    nav.window.time_to_close_s = open + length - row[0];
+    const auto start = std::chrono::steady_clock::now();
+    const sdr::Decision d = predictor.step(nav);
+    const double us = 1e6 * seconds(start);
+    (void)d;
+    all.push_back(us);
+    if (nav.window.time_since_open_s < 0.1) at_start.push_back(us);
+  }
+  const auto median = [](std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  b.calls = static_cast<int>(all.size());
+  b.start_us = median(at_start);
+  b.median_us = median(all);
+  b.worst_us = all.empty() ? 0.0 : *std::max_element(all.begin(), all.end());
+  b.frame_fraction = b.worst_us * 1e-6 / b.period_s;
+  return b;
 }
 
 }  // namespace chutesim

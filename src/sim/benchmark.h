@@ -20,4 +20,16 @@ struct BenchReport {
 // Flies the scene `repeats` times (best of) and steps the bare world as many steps.
 BenchReport benchmarkScene(const Model& model, int repeats);
 
+// Cost of one predictor call (paper IV.D), fed the navigated states of a recorded drogue ride
+// through the window: at the window's start (5 s left) and across it.
+struct PredictorBench {
+  int calls = 0;
+  double start_us = 0;         // median of the calls with the whole window left
+  double median_us = 0;        // across the window
+  double worst_us = 0;
+  double frame_fraction = 0;   // worst / the frame period
+  double period_s = 0.025;
+};
+PredictorBench benchmarkPredictor(const Model& model);
+
 }  // namespace chutesim

@@ -26,6 +26,9 @@ struct CaseResult {
   double window_open_time_s = -1;      // -1: never opened
   double window_open_altitude_m = 0;
   double release_command_time_s = -1;
+  std::string release_reason;          // why the flight software commanded it (sdr::reasonName)
+  long long sdr_frames = 0;            // flight-software frames run
+  long long sdr_invalid_frames = 0;    // frames with an invalid navigated state (ignored)
   double release_time_s = -1;          // physical release (command + latency)
   double release_altitude_m = 0;
   double release_alpha_deg = 0, release_beta_deg = 0, release_alpha_total_deg = 0;

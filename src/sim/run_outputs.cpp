@@ -59,6 +59,17 @@ void writeEventsCsv(const CaseResult& r, const std::string& path) {
   }
 }
 
+void writeOracleCsv(const OracleResult& oracle, const std::string& path) {
+  std::ofstream out = openOut(path);
+  out << "offset_s,release_command_time_s,min_alpha_total_deg,apex_forward,outcome,best\n";
+  for (size_t i = 0; i < oracle.trials.size(); ++i) {
+    const OracleTrial& t = oracle.trials[i];
+    out << formatNumber(t.offset_s) << ',' << formatNumber(t.release_command_time_s) << ','
+        << formatNumber(t.min_alpha_total_deg) << ',' << (t.apex_forward ? 1 : 0) << ',' << outcomeName(t.outcome) << ','
+        << (static_cast<int>(i) == oracle.best ? 1 : 0) << '\n';
+  }
+}
+
 std::string summaryJson(const CaseResult& r, const Model& m) {
   std::string j = "{\n";
   const auto field = [&](const std::string& key, const std::string& value, bool last = false) {
@@ -75,6 +86,10 @@ std::string summaryJson(const CaseResult& r, const Model& m) {
   field("window_open_time_s", num(r.window_open_time_s));
   field("window_open_altitude_m", num(r.window_open_altitude_m));
   field("release_command_time_s", num(r.release_command_time_s));
+  field("release_reason", quoted(r.release_reason));
+  field("sdr_rate_hz", num(m.scene.release.rate_hz));
+  field("sdr_frames", std::to_string(r.sdr_frames));
+  field("sdr_invalid_frames", std::to_string(r.sdr_invalid_frames));
   field("release_time_s", num(r.release_time_s));
   field("release_altitude_m", num(r.release_altitude_m));
   field("release_state", "{\"alpha_deg\": " + num(r.release_alpha_deg) + ", \"beta_deg\": " + num(r.release_beta_deg) +
@@ -113,6 +128,7 @@ void printSummaryTable(const CaseResult& r, const Model& m, std::ostream& out) {
     out << line;
   };
   out << "chutesim run: " << m.scene.path << "  strategy " << r.strategy << "  seed " << r.seed << "\n";
+  out << "  release reason                     " << (r.release_reason.empty() ? "-" : r.release_reason) << "\n";
   out << "  outcome                            " << outcomeName(r.outcome)
       << (r.diagnostic.empty() ? "" : "  (" + r.diagnostic + ")") << "\n";
   row("window open", r.window_open_time_s, "s");

@@ -6,6 +6,7 @@
 
 #include "sim/case_result.h"
 #include "sim/model.h"
+#include "sim/oracle.h"
 
 namespace chutesim {
 
@@ -13,6 +14,8 @@ void writeEventsCsv(const CaseResult& result, const std::string& path);
 // summary.json: the case record. Keys carry their units.
 std::string summaryJson(const CaseResult& result, const Model& model);
 void writeSummaryJson(const CaseResult& result, const Model& model, const std::string& path);
+// oracle.csv: one row per release time tried.
+void writeOracleCsv(const OracleResult& oracle, const std::string& path);
 void printSummaryTable(const CaseResult& result, const Model& model, std::ostream& out);
 
 }  // namespace chutesim

@@ -8,6 +8,7 @@
 #include "core/air_angles.h"
 #include "physics/physics_world.h"
 #include "sim/canopy.h"
+#include "sim/flight_software.h"
 #include "core/number_format.h"
 
 namespace chutesim {
@@ -66,7 +67,7 @@ std::string_view outcomeName(Outcome o) {
 }
 
 Simulation::Simulation(const Model& model, const RunOptions& options)
-    : m_model(model), m_options(options) {
+    : m_model(model), m_options(options), m_navigation(navigationConfig(model.scene)) {
   const ScenarioSpec& scene = model.scene;
   m_h = scene.integration.step_s;
   const double per_second = std::round(1.0 / m_h);
@@ -74,7 +75,9 @@ Simulation::Simulation(const Model& model, const RunOptions& options)
   m_world = std::make_unique<PhysicsWorld>(scene.gravity_mps2);
   m_turbulence = std::make_unique<DrydenTurbulence>(scene.turbulence, componentSeed(options.seed, kTurbulenceTag));
   m_result.seed = options.seed;
-  m_result.strategy = scene.release.strategy;
+  m_result.strategy = options.release_offset_s >= 0 ? "scheduled" : scene.release.strategy;
+  if (options.release_offset_s < 0) m_strategy = makeStrategy(model);
+  m_sdr_ticks = std::max<long long>(1, ticksFor(1.0 / scene.release.rate_hz, m_h));
 
   // The capsule: inertial velocity from flight-path angle and heading, attitude from the air angles.
   const InitialStateSpec& init = scene.initial;
@@ -99,7 +102,9 @@ Simulation::Simulation(const Model& model, const RunOptions& options)
                                       "vy_mps",   "vz_mps",    "speed_mps", "mach",          "qbar_Pa",
                                       "alpha_deg", "beta_deg", "alpha_total_deg", "p_dps",   "q_dps",
                                       "r_dps",    "quat_w",    "quat_x",    "quat_y",        "quat_z",
-                                      "energy_J"};
+                                      "energy_J", "nav_alpha_deg", "nav_beta_deg", "nav_qbar_Pa",
+                                      "sdr_rss_pct", "sdr_pitch_pct", "sdr_t_go_s", "sdr_energy_now_J",
+                                      "sdr_energy_min_J"};
     for (const Canopy& c : m_canopies) names.push_back("T_" + c.label + "_N");
     for (const Canopy& c : m_canopies) names.push_back("CdS_" + c.label + "_m2");
     m_options.sink->columns(names);
@@ -215,11 +220,14 @@ void Simulation::extractBag(Canopy& main) {
   }
 }
 
-void Simulation::commandRelease() {
+void Simulation::commandRelease(sdr::ReleaseReason reason) {
   if (m_result.release_command_time_s >= 0) return;
   m_result.release_command_time_s = time();
+  m_result.release_reason = m_options.release_offset_s >= 0 && reason == sdr::ReleaseReason::kNone
+                                ? "scheduled"
+                                : sdr::reasonName(reason);
   m_release_tick = m_tick + ticksFor(m_model.scene.sequence.release_latency_s, m_h);
-  addEvent("release_command", "", m_model.scene.release.strategy);
+  addEvent("release_command", "", m_result.strategy + ": " + m_result.release_reason);
 }
 
 void Simulation::releaseDrogues() {
@@ -252,7 +260,6 @@ void Simulation::releaseDrogues() {
 }
 
 void Simulation::runSequence() {
-  const SequenceSpec& seq = m_model.scene.sequence;
   const double t = time();
   for (Canopy& c : m_canopies) {
     switch (c.phase) {
@@ -278,6 +285,7 @@ void Simulation::runSequence() {
           addEvent("line_stretch", c.label);
           if (c.spec->kind == ParachuteKind::kDrogue && m_phase == FlightPhase::kDrogueDeploy) {
             m_phase = FlightPhase::kDrogueRide;
+            m_sdr_running = true;  // the flight software watches the ride from the first line stretch
           }
           if (c.spec->kind == ParachuteKind::kMain && m_result.main_inflation_start_s < 0) {
             m_result.main_inflation_start_s = t;
@@ -292,22 +300,67 @@ void Simulation::runSequence() {
     }
   }
 
-  // The release window opens below its altitude, no earlier than its time after mortar fire.
-  if (m_result.window_open_time_s < 0 && m_drogue_mortar_time_s >= 0 &&
-      m_sample.altitude() < seq.window.open_altitude_m && t - m_drogue_mortar_time_s >= seq.window.open_min_time_s) {
-    m_result.window_open_time_s = t;
-    m_result.window_open_altitude_m = m_sample.altitude();
-    m_window_close_tick = m_tick + ticksFor(seq.window.length_s, m_h);
-    addEvent("window_open", "");
-    if (m_phase == FlightPhase::kDrogueRide || m_phase == FlightPhase::kDrogueDeploy) m_phase = FlightPhase::kWindow;
-    // The time strategy: release at window open (the no-SDR reference).
-    if (m_model.scene.release.strategy == "time") commandRelease();
+  runFlightSoftware();
+  if (m_tick == m_release_tick) releaseDrogues();
+}
+
+// The flight software's frame (DESIGN.md convention 5: an integer rate group). It opens the release
+// window (below its altitude, no earlier than its time after mortar fire), closes it, and asks the
+// strategy, through navigation, whether to release. An imposed release time (the oracle) replaces
+// the strategy and acts at physics-tick resolution.
+void Simulation::runFlightSoftware() {
+  const WindowSpec& window = m_model.scene.sequence.window;
+  const bool frame = m_sdr_running && m_tick % m_sdr_ticks == 0;
+  const bool imposed = m_options.release_offset_s >= 0;
+  if (frame) {
+    if (m_result.window_open_time_s < 0 && m_drogue_mortar_time_s >= 0 &&
+        m_sample.altitude() < window.open_altitude_m && time() - m_drogue_mortar_time_s >= window.open_min_time_s) {
+      m_result.window_open_time_s = time();
+      m_result.window_open_altitude_m = m_sample.altitude();
+      m_window_open_tick = m_tick;
+      m_window_close_tick = m_tick + ticksFor(window.length_s, m_h);
+      addEvent("window_open", "");
+      if (m_phase == FlightPhase::kDrogueRide || m_phase == FlightPhase::kDrogueDeploy) m_phase = FlightPhase::kWindow;
+    }
   }
   if (m_tick == m_window_close_tick) {
     addEvent("window_close", "");
-    if (m_result.release_command_time_s < 0) commandRelease();  // release is forced at window close
+    // The executive's backstop: release is forced at window close whatever the strategy said.
+    commandRelease(sdr::ReleaseReason::kForcedAtClose);
   }
-  if (m_tick == m_release_tick) releaseDrogues();
+  if (m_result.release_command_time_s >= 0) return;
+  if (imposed) {
+    if (m_window_open_tick >= 0 && m_tick >= m_window_open_tick + ticksFor(m_options.release_offset_s, m_h)) {
+      commandRelease(sdr::ReleaseReason::kNone);
+    }
+    return;
+  }
+  if (!frame || !m_strategy) return;
+
+  // Navigation: the truth seen as the flight software sees it.
+  const BodyState st = m_world->body(m_capsule);
+  NavTruth truth;
+  truth.t_s = time();
+  truth.position_m = st.position_m;
+  truth.velocity_mps = st.velocity_mps;
+  truth.attitude = st.orientation;
+  truth.rates_body_radps = m_sample.rates_body_radps;
+  truth.air_motion_mps = m_model.wind.at(st.position_m.z()) + m_gust;
+  truth.density_kgpm3 = m_sample.density_kgpm3;
+  sdr::NavState nav = m_navigation.navigate(truth);
+  if (m_window_open_tick >= 0) {
+    nav.window.open = true;
+    nav.window.time_since_open_s = static_cast<double>(m_tick - m_window_open_tick) * m_h;
+    nav.window.time_to_close_s = static_cast<double>(m_window_close_tick - m_tick) * m_h;
+  }
+  const sdr::Decision d = m_strategy->step(nav);
+  m_last_decision = d;
+  m_last_nav = nav;
+  ++m_result.sdr_frames;
+  if (d.events & sdr::kEventInvalidInput) {
+    if (m_result.sdr_invalid_frames++ == 0) addEvent("sdr_invalid_input", "", "navigated state out of range; frame ignored");
+  }
+  if (d.release && nav.window.open) commandRelease(d.reason);
 }
 
 void Simulation::applyForces() {
@@ -388,7 +441,10 @@ void Simulation::record() {
                              s.velocity_mps.y(), s.velocity_mps.z(), s.airspeed_mps, s.mach, s.qbar_Pa,
                              s.alpha_rad * kRadToDeg, s.beta_rad * kRadToDeg, s.alpha_total_rad * kRadToDeg,
                              rates.x(), rates.y(), rates.z(), s.attitude.w(), s.attitude.x(), s.attitude.y(),
-                             s.attitude.z(), s.energy_J});
+                             s.attitude.z(), s.energy_J, m_last_nav.alpha_rad * kRadToDeg,
+                             m_last_nav.beta_rad * kRadToDeg, m_last_nav.qbar_Pa, m_last_decision.telemetry.rss_pct,
+                             m_last_decision.telemetry.pitch_pct, m_last_decision.telemetry.t_go_s,
+                             m_last_decision.telemetry.energy_now_J, m_last_decision.telemetry.energy_min_J});
   for (const Canopy& c : m_canopies) {
     const bool on = c.riser >= 0 && m_world->riserActive(c.riser);
     m_row.push_back(on ? m_world->riser(c.riser).tension_N : 0.0);

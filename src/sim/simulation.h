@@ -6,6 +6,9 @@
 #include <memory>
 #include <vector>
 
+#include "nav/navigation.h"
+#include "sdr/decision.h"
+#include "sdr/strategy.h"
 #include "sim/capsule_sample.h"
 #include "sim/case_result.h"
 #include "sim/flight_phase.h"
@@ -21,6 +24,9 @@ class DrydenTurbulence;
 struct RunOptions {
   std::uint64_t seed = 1;
   TimeseriesSink* sink = nullptr;  // optional
+  // Analysis (the oracle): command the release this long after the window opens, at physics-tick
+  // resolution, instead of asking the flight software. Negative: fly the scene's strategy.
+  double release_offset_s = -1.0;
 };
 
 class Simulation {
@@ -49,9 +55,10 @@ class Simulation {
   void buildCanopies();
   void sampleCapsule();
   void runSequence();
+  void runFlightSoftware();
   void fireMortar(Canopy& canopy);
   void extractBag(Canopy& main);
-  void commandRelease();
+  void commandRelease(sdr::ReleaseReason reason);
   void releaseDrogues();
   void applyForces();
   void updateMetrics();
@@ -64,6 +71,12 @@ class Simulation {
   RunOptions m_options;
   std::unique_ptr<PhysicsWorld> m_world;
   std::unique_ptr<DrydenTurbulence> m_turbulence;
+  std::unique_ptr<sdr::Strategy> m_strategy;  // nullptr when the release time is imposed (oracle)
+  Navigation m_navigation;
+  long long m_sdr_ticks = 10;       // flight-software period in ticks
+  bool m_sdr_running = false;       // from the first drogue line stretch
+  sdr::Decision m_last_decision;    // held between frames for the recorder
+  sdr::NavState m_last_nav;
   std::vector<Canopy> m_canopies;
   int m_capsule = -1;
   double m_h = 0.002;
@@ -72,6 +85,7 @@ class Simulation {
   long long m_end_tick = -1;        // set once the release has happened
   long long m_release_tick = -1;    // physical release tick, from the command and the latency
   long long m_window_close_tick = -1;
+  long long m_window_open_tick = -1;
   double m_drogue_mortar_time_s = -1;
   bool m_finished = false;
   FlightPhase m_phase = FlightPhase::kPreDeploy;

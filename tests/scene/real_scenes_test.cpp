@@ -67,8 +67,8 @@ TEST_CASE("real scenes: nominal.xml reads with the documented values in SI") {
   CHECK(s.sequence.window.open_altitude_m == doctest::Approx(2438.4));
   CHECK(s.initial.alpha_rad == doctest::Approx(165 * kDegToRad));
   CHECK(s.initial.flight_path_rad == doctest::Approx(-60 * kDegToRad));
-  CHECK(s.integration.step_s == doctest::Approx(0.002));
-  CHECK(s.integration.record_every == 5);
+  CHECK(s.integration.step_s == doctest::Approx(0.0025));
+  CHECK(s.integration.record_every == 4);
   REQUIRE(s.wind.profile.size() == 3);
   CHECK(s.wind.profile[2].direction_from_rad == doctest::Approx(290 * kDegToRad));
   CHECK(s.turbulence.intensity == TurbulenceIntensity::kLight);

@@ -29,8 +29,10 @@ TEST_CASE("sequence: drogue failure releases at window open and flies the mains 
   // One drogue only: the failed one never fires.
   CHECK(find(r, "mortar_fire", "drogue_1"));
   CHECK_FALSE(find(r, "mortar_fire", "drogue_2"));
-  // The window opens at 8000 ft, to within one step of descent (70 m/s x 2 ms = 0.14 m).
-  CHECK(r.window_open_altitude_m == doctest::Approx(2438.4).epsilon(0.2 / 2438.4));
+  // The flight software opens the window at 8000 ft in its own frame: to within one 25 ms frame of
+  // descent below it (70 m/s x 25 ms = 1.75 m).
+  CHECK(r.window_open_altitude_m <= 2438.4);
+  CHECK(r.window_open_altitude_m > 2438.4 - 1.8);
   // The time strategy commands at window open; the cutters act one latency later (70 ms, exact in ticks).
   CHECK(r.release_command_time_s == r.window_open_time_s);
   CHECK(r.release_time_s - r.release_command_time_s == doctest::Approx(0.070).epsilon(1e-9));

@@ -47,5 +47,5 @@
     <point altitude="3000" speed="10" direction="280"/>
   </wind>
   <initial altitude="7700" speed="187" flight_path="-60" alpha="165"/>
-  <integration step="0.002" record_every="5"/>
+  <integration step="0.0025" record_every="4"/>
 </scene>

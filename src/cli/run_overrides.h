@@ -1,0 +1,11 @@
+#pragma once
+// Command-line overrides of a scene's release and navigation settings, checked as the scene reader
+// checks them (a bad value is a usage error naming the option).
+#include "cli/arguments.h"
+#include "scene/scenario_spec.h"
+
+namespace chutesim::cli {
+
+void applyRunOverrides(const Arguments& args, ScenarioSpec& scene);
+
+}  // namespace chutesim::cli

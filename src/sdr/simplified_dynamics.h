@@ -1,0 +1,44 @@
+#pragma once
+// The simplified rotational dynamics of paper section II.C, used by the numeric predictor:
+// state (alpha, beta, wx, wy, wz); constant qbar and V (steady state under the drogues).
+//   eq. 1  F_chute = -q (CdS)_chute (v_inf + w x R) / |v_inf + w x R|,  v_inf = V [cb ca, sb, cb sa] (eq. 9)
+//   eq. 5  alpha' = wy - (wx cos a + wz sin a) tan b,   beta' = wx sin a - wz cos a
+//   eq. 6  Euler's equations with the principal inertias (products neglected)
+//   eq. 7  M = q S c [0, Cm(alpha), Cn(beta)] + R x F_chute
+// Cm(alpha) and Cn(beta) are static tables about the CG sampled from the truth model's tables at
+// init (fixed-size arrays: no allocation).
+#include <array>
+
+namespace chutesim::sdr {
+
+constexpr int kMaxTablePoints = 721;  // e.g. alpha 0..360 deg at 0.5 deg
+
+struct StaticTable {
+  std::array<double, kMaxTablePoints> x{};  // rad, strictly increasing
+  std::array<double, kMaxTablePoints> y{};
+  int n = 0;
+  bool periodic = false;                    // x spans one period of 2 pi (alpha)
+  double eval(double x_rad) const;          // linear; clamped (or wrapped if periodic)
+};
+
+struct VehicleModel {
+  double reference_area_m2 = 19.87;  // S
+  double reference_length_m = 5.03;  // c
+  double ixx_kgm2 = 24000, iyy_kgm2 = 21000, izz_kgm2 = 20500;
+  double chute_drag_area_m2 = 21.0;  // (CdS)_chute of the drogues that fly
+  double attach_m[3] = {2.43, 0.0, -1.75};  // R: CG to the effective attach point, body axes
+  StaticTable cm_alpha;              // Cm about the CG at beta = 0
+  StaticTable cn_beta;               // Cn about the CG at alpha = 180 deg
+};
+
+struct RotState {
+  double alpha = 0, beta = 0;  // rad
+  double wx = 0, wy = 0, wz = 0;  // rad/s
+};
+
+// Time derivative of the state (eq. 1, 5, 6, 7).
+RotState derivative(const VehicleModel& m, const RotState& s, double qbar_Pa, double vinf_mps);
+// One classical RK4 step of h seconds.
+RotState rk4Step(const VehicleModel& m, const RotState& s, double qbar_Pa, double vinf_mps, double h);
+
+}  // namespace chutesim::sdr

@@ -1,0 +1,62 @@
+#pragma once
+// The release strategies of the paper (section III) plus the no-SDR time trigger.
+#include "sdr/peak_tracker.h"
+#include "sdr/strategy.h"
+
+namespace chutesim::sdr {
+
+// REQ-TIME: release at window open (the no-SDR reference).
+class TimeStrategy final : public Strategy {
+ public:
+  const char* name() const override { return "time"; }
+  void reset() override {}
+  Decision step(const NavState& nav) override;
+};
+
+struct BaselineParams {
+  double trigger_pct = 35.0;  // release when the RSS-rate percentage is decreasing and below this (paper III.A)
+  double period_s = 0.025;    // frame period of the strategy (40 Hz), for the forced release at close
+};
+
+// REQ-BASE: minimum RSS of pitch and yaw rate (paper III.A).
+class BaselineStrategy final : public Strategy {
+ public:
+  explicit BaselineStrategy(const BaselineParams& p = {}) : m_params(p) {}
+  const char* name() const override { return "baseline"; }
+  void reset() override;
+  Decision step(const NavState& nav) override;
+
+ private:
+  BaselineParams m_params;
+  PeakTracker m_rss;
+  double m_last_rss_radps = 0;  // telemetry on an invalid frame: the last valid RSS rate
+};
+
+// Which way the pitch rate must be moving for the pitch-rate condition (src/sdr/README.md derives
+// which is right from the phase plane; the paper's text and figure 12 disagree).
+enum class PitchDirection { kDecreasing, kIncreasing };
+
+struct ModifiedParams {
+  double trigger_pct = 35.0;        // RSS-rate condition, as the baseline
+  double pitch_band_pct = 50.0;     // pitch-rate percentage within +-this (paper III.B)
+  PitchDirection direction = PitchDirection::kDecreasing;
+  double fallback_after_s = 3.0;    // after this long in the window, the baseline condition alone
+  double period_s = 0.025;
+};
+
+// REQ-MOD: the baseline plus the pitch-rate condition (paper III.B).
+class ModifiedStrategy final : public Strategy {
+ public:
+  explicit ModifiedStrategy(const ModifiedParams& p = {}) : m_params(p) {}
+  const char* name() const override { return "modified"; }
+  void reset() override;
+  Decision step(const NavState& nav) override;
+
+ private:
+  ModifiedParams m_params;
+  PeakTracker m_rss;
+  PeakTracker m_pitch;
+  double m_last_rss_radps = 0;  // telemetry on an invalid frame: the last valid RSS rate
+};
+
+}  // namespace chutesim::sdr

@@ -1,0 +1,99 @@
+#include "sim/flight_software.h"
+
+#include "sdr/strategies.h"
+
+namespace chutesim {
+namespace {
+
+constexpr double kTableStepDeg = 0.5;
+
+double latencyEstimate(const ScenarioSpec& s) {
+  return s.release.latency_estimate_s >= 0 ? s.release.latency_estimate_s : s.sequence.release_latency_s;
+}
+
+}  // namespace
+
+sdr::PredictorParams predictorParams(const Model& model) {
+  const ScenarioSpec& s = model.scene;
+  const DerivedQuantities& d = model.derived;
+  sdr::PredictorParams p;
+  sdr::VehicleModel& v = p.vehicle;
+  v.reference_area_m2 = s.vehicle.aero.reference_area_m2;
+  v.reference_length_m = s.vehicle.aero.reference_length_m;
+  v.ixx_kgm2 = s.vehicle.inertia_kgm2(0, 0);
+  v.iyy_kgm2 = s.vehicle.inertia_kgm2(1, 1);
+  v.izz_kgm2 = s.vehicle.inertia_kgm2(2, 2);
+  v.chute_drag_area_m2 = d.drogue_drag_area_m2;
+  // Mean lever arm of the drogues that fly.
+  Vec3 arm = Vec3::Zero();
+  int n = 0;
+  for (const ParachuteSpec& par : s.parachutes) {
+    if (par.kind != ParachuteKind::kDrogue) continue;
+    for (size_t i = 0; i < par.attach_m.size(); ++i) {
+      bool failed = false;
+      for (const FailureSpec& f : s.failures) failed |= f.parachute == par.name && f.index == static_cast<int>(i);
+      if (failed) continue;
+      arm += par.attach_m[i] - s.vehicle.cg();
+      ++n;
+    }
+  }
+  if (n > 0) arm /= n;
+  v.attach_m[0] = arm.x();
+  v.attach_m[1] = arm.y();
+  v.attach_m[2] = arm.z();
+  // Static tables about the CG at the window-opening Mach (paper II.A: Mach variation neglected).
+  const int na = static_cast<int>(360.0 / kTableStepDeg);  // [0, 360): periodic
+  v.cm_alpha.n = na;
+  v.cm_alpha.periodic = true;
+  for (int i = 0; i < na; ++i) {
+    const double a = i * kTableStepDeg * kDegToRad;
+    v.cm_alpha.x[static_cast<size_t>(i)] = a;
+    v.cm_alpha.y[static_cast<size_t>(i)] = model.aero.cmAboutCg(a, d.mach);
+  }
+  const int nb = static_cast<int>(180.0 / kTableStepDeg) + 1;  // [-90, 90]
+  v.cn_beta.n = nb;
+  for (int i = 0; i < nb; ++i) {
+    const double b = (-90.0 + i * kTableStepDeg) * kDegToRad;
+    v.cn_beta.x[static_cast<size_t>(i)] = b;
+    v.cn_beta.y[static_cast<size_t>(i)] = model.aero.cnAboutCg(b, d.mach);
+  }
+  p.energy = model.energy;
+  p.latency_s = latencyEstimate(s);
+  p.step_s = s.release.predictor_step_s;
+  p.max_steps = s.release.predictor_max_steps;
+  p.period_s = 1.0 / s.release.rate_hz;
+  return p;
+}
+
+std::unique_ptr<sdr::Strategy> makeStrategy(const Model& model) {
+  const ReleaseSpec& r = model.scene.release;
+  const double period = 1.0 / r.rate_hz;
+  if (r.strategy == "time") return std::make_unique<sdr::TimeStrategy>();
+  if (r.strategy == "baseline") {
+    sdr::BaselineParams p;
+    p.trigger_pct = r.trigger_pct;
+    p.period_s = period;
+    return std::make_unique<sdr::BaselineStrategy>(p);
+  }
+  if (r.strategy == "modified") {
+    sdr::ModifiedParams p;
+    p.trigger_pct = r.trigger_pct;
+    p.pitch_band_pct = r.pitch_band_pct;
+    p.direction = r.pitch_direction == "increasing" ? sdr::PitchDirection::kIncreasing : sdr::PitchDirection::kDecreasing;
+    p.fallback_after_s = r.fallback_after_s;
+    p.period_s = period;
+    return std::make_unique<sdr::ModifiedStrategy>(p);
+  }
+  if (r.strategy == "predictor") return std::make_unique<sdr::PredictorStrategy>(predictorParams(model));
+  return nullptr;  // oracle
+}
+
+NavigationConfig navigationConfig(const ScenarioSpec& scene) {
+  NavigationConfig c;
+  c.mode = scene.navigation.mode == NavMode::kPerfect ? NavigationMode::kPerfect : NavigationMode::kWindUnaware;
+  c.position_error_m = scene.navigation.position_error_m;
+  c.velocity_error_mps = scene.navigation.velocity_error_mps;
+  return c;
+}
+
+}  // namespace chutesim

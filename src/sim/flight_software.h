@@ -1,0 +1,25 @@
+#pragma once
+// The flight software the executive flies: the release strategy the scene names, built from the
+// same model the truth flies (so the predictor's vehicle parameters come from the truth tables).
+#include <memory>
+
+#include "nav/navigation.h"
+#include "sdr/predictor_strategy.h"
+#include "sdr/strategy.h"
+#include "sim/model.h"
+
+namespace chutesim {
+
+// The predictor's parameters from the model. Simplifications (src/sdr/README.md, REQ-PRED): Cm(alpha)
+// about the CG at beta = 0 and Cn(beta) at alpha = 180 deg, sampled every 0.5 deg from the truth
+// tables at the window-opening Mach; principal inertias; one effective attach point (the mean of the
+// drogues that fly) and their summed full-open drag area; trims and slopes from the same tables.
+sdr::PredictorParams predictorParams(const Model& model);
+
+// The strategy of the scene (time, baseline, modified, predictor); nullptr for the oracle, which
+// the executive drives by a release time instead.
+std::unique_ptr<sdr::Strategy> makeStrategy(const Model& model);
+
+NavigationConfig navigationConfig(const ScenarioSpec& scene);
+
+}  // namespace chutesim
