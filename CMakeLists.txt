@@ -50,6 +50,9 @@ chutesim_module(aero    PUBLIC_DEPS chutesim_core)
 chutesim_module(scene   PUBLIC_DEPS chutesim_core chutesim_aero PRIVATE_DEPS tinyxml2::tinyxml2 assimp::assimp)
 chutesim_module(physics PUBLIC_DEPS chutesim_core PRIVATE_DEPS PkgConfig::BULLET)
 chutesim_module(sdr     PUBLIC_DEPS chutesim_core)
+# The predictor's inner loop: no errno from the math library (sqrt inlines to one instruction, sin
+# and cos of one angle fuse). Results are unchanged: IEEE sqrt is exact, and errno is never read.
+target_compile_options(chutesim_sdr PRIVATE -fno-math-errno)
 chutesim_module(nav     PUBLIC_DEPS chutesim_core chutesim_aero chutesim_sdr)
 chutesim_module(sim     PUBLIC_DEPS chutesim_core chutesim_aero chutesim_scene chutesim_sdr chutesim_nav PRIVATE_DEPS chutesim_physics)
 

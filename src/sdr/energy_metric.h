@@ -21,7 +21,10 @@ struct EnergyParams {
 // Angle difference wrapped to (-pi, pi], so that alpha = 350 deg is 175 deg from trim, not 185.
 inline double angleFromTrim(double angle_rad, double trim_rad) {
   constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
-  double d = std::fmod(angle_rad - trim_rad, kTwoPi);
+  double d = angle_rad - trim_rad;
+  // Inside (-pi, pi] already (the usual case): no division.
+  if (d > -0.5 * kTwoPi && d <= 0.5 * kTwoPi) return d;
+  d = std::fmod(d, kTwoPi);
   if (d > 0.5 * kTwoPi) d -= kTwoPi;
   if (d <= -0.5 * kTwoPi) d += kTwoPi;
   return d;

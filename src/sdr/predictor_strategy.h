@@ -13,17 +13,18 @@ struct PredictorParams {
   VehicleModel vehicle;
   EnergyParams energy;
   double latency_s = 0.070;   // command to cutters (plus any computation time)
-  double step_s = 0.01;       // RK4 step
+  double step_s = 0.025;      // RK4 step: one 40 Hz frame, the resolution of the release opportunities
   int max_steps = 2000;       // bound on the march per frame (window up to max_steps * step_s)
-  double period_s = 0.025;    // frame period: a minimum less than one frame ahead counts as now
+  double period_s = 0.025;    // frame period: a minimum less than half a frame ahead counts as now
 };
 
 struct Prediction {
   double t_go_s = -1;          // time from now of the minimum energy (multiple of step_s)
   double energy_now_J = -1;    // at the physical release state of a release now
   double energy_min_J = -1;
-  int steps = 0;
-  bool hit_limit = false;      // the march stopped at max_steps before the window end
+  int steps = 0;               // RK4 steps: the latency integration and the march
+  bool hit_limit = false;      // max_steps stopped the latency integration or the march before the
+                               // window end, or step_s was not a positive finite number
 };
 
 // One prediction from a state, over `window_left_s`; optionally the trajectory (t, state, energy)

@@ -27,7 +27,10 @@ constexpr double kMinAttachSpeed_mps = 1e-9;
 
 // Wraps x into [x0, x0 + 2 pi).
 double wrapInto(double x, double x0) {
-  double d = std::fmod(x - x0, kTwoPi);
+  double d = x - x0;
+  // The common case, already inside one period, needs no division (this runs four times per RK4 step).
+  if (d >= 0 && d < kTwoPi) return x;
+  d = std::fmod(d, kTwoPi);
   if (d < 0) d += kTwoPi;
   // fmod of a tiny negative number can round to exactly 2 pi after the addition.
   if (d >= kTwoPi) d = 0;
@@ -71,10 +74,29 @@ double StaticTable::eval(double x_rad) const {
     if (xq <= xb[0]) return y[0];  // clamped at both ends
     if (xq >= xb[last]) return y[last];
   }
-  // Binary search (bounded: O(log n)) for the interval [x[i], x[i+1]) holding xq.
-  const double* hi = std::upper_bound(xb, xb + last + 1, xq);
-  const int i = std::clamp(static_cast<int>(hi - xb) - 1, 0, last - 1);
+  int i = 0;
+  if (uniform_dx > 0) {
+    // Evenly spaced: the interval index directly (clamped against round-off at the ends).
+    i = std::clamp(static_cast<int>((xq - xb[0]) / uniform_dx), 0, last - 1);
+  } else {
+    // Binary search (bounded: O(log n)) for the interval [x[i], x[i+1]) holding xq.
+    const double* hi = std::upper_bound(xb, xb + last + 1, xq);
+    i = std::clamp(static_cast<int>(hi - xb) - 1, 0, last - 1);
+  }
   return lerp(xb[i], y[i], xb[i + 1], y[i + 1], xq);
+}
+
+void StaticTable::finalize() {
+  uniform_dx = 0;
+  const int count = std::min(n, kMaxTablePoints);
+  if (count < 2) return;
+  const double dx = (x[static_cast<size_t>(count - 1)] - x[0]) / (count - 1);
+  if (!(dx > 0)) return;
+  for (int i = 1; i < count; ++i) {
+    // Spacing uniform to 1e-9 of a step: then the index formula lands in the right interval.
+    if (std::abs(x[static_cast<size_t>(i)] - (x[0] + i * dx)) > 1e-9 * dx) return;
+  }
+  uniform_dx = dx;
 }
 
 RotState derivative(const VehicleModel& m, const RotState& s, double qbar_Pa, double vinf_mps) {

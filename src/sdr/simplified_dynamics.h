@@ -18,7 +18,11 @@ struct StaticTable {
   std::array<double, kMaxTablePoints> y{};
   int n = 0;
   bool periodic = false;                    // x spans one period of 2 pi (alpha)
+  double uniform_dx = 0;                    // > 0: x[i] = x[0] + i dx to round-off (set by finalize)
   double eval(double x_rad) const;          // linear; clamped (or wrapped if periodic)
+  // Call once after filling: detects an evenly spaced grid, which eval() then indexes in O(1)
+  // instead of a binary search (the predictor's inner loop).
+  void finalize();
 };
 
 struct VehicleModel {

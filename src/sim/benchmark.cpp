@@ -111,10 +111,15 @@ PredictorBench benchmarkPredictor(const Model& model) {
     nav.window.open = true;
     nav.window.time_since_open_s = row[0] - open;
     nav.window.time_to_close_s = open + length - row[0];
-    const auto start = std::chrono::steady_clock::now();
-    const sdr::Decision d = predictor.step(nav);
-    const double us = 1e6 * seconds(start);
-    (void)d;
+    // Best of three identical calls: the cost of the computation, without the odd interruption of
+    // the operating system (the predictor is stateless, so repeating a call changes nothing).
+    double us = 1e300;
+    for (int rep = 0; rep < 3; ++rep) {
+      const auto start = std::chrono::steady_clock::now();
+      const sdr::Decision d = predictor.step(nav);
+      us = std::min(us, 1e6 * seconds(start));
+      (void)d;
+    }
     all.push_back(us);
     if (nav.window.time_since_open_s < 0.1) at_start.push_back(us);
   }

@@ -57,6 +57,8 @@ sdr::PredictorParams predictorParams(const Model& model) {
     v.cn_beta.x[static_cast<size_t>(i)] = b;
     v.cn_beta.y[static_cast<size_t>(i)] = model.aero.cnAboutCg(b, d.mach);
   }
+  v.cm_alpha.finalize();
+  v.cn_beta.finalize();
   p.energy = model.energy;
   p.latency_s = latencyEstimate(s);
   p.step_s = s.release.predictor_step_s;

@@ -22,6 +22,7 @@ constexpr double kVinf = 68.0;    // m/s
 // vehicle.md estimates, with static tables linear across the motion.
 PredictorParams linearParams() {
   PredictorParams p;
+  p.step_s = 0.01;  // the step these tests' figures and bounds are stated for
   VehicleModel& m = p.vehicle;
   m.cm_alpha.n = 2;
   m.cm_alpha.x[0] = 90.0 * kDeg;

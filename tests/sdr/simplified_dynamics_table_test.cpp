@@ -91,3 +91,27 @@ TEST_CASE("REQ-PRED-9 static table: no allocation") {
   CHECK(chutesim::test::allocationCount() == before);
   CHECK(std::isfinite(sum));
 }
+
+TEST_CASE("REQ-PRED-2 static table: the O(1) lookup of an evenly spaced grid equals the binary search") {
+  // finalize() only changes how the interval is found, so the values must be bit-identical.
+  StaticTable searched;
+  searched.n = 720;
+  searched.periodic = true;
+  for (int i = 0; i < searched.n; ++i) {
+    searched.x[static_cast<size_t>(i)] = i * 0.5 * 3.14159265358979323846 / 180.0;
+    searched.y[static_cast<size_t>(i)] = std::sin(3.0 * searched.x[static_cast<size_t>(i)]) + 0.01 * i;
+  }
+  StaticTable indexed = searched;
+  indexed.finalize();
+  REQUIRE(indexed.uniform_dx > 0);
+  CHECK(searched.uniform_dx == 0);
+  for (int k = -2000; k <= 9000; ++k) {
+    const double x = k * 0.000937;  // not on the nodes, across several periods and negative angles
+    CHECK(indexed.eval(x) == searched.eval(x));
+  }
+  // An uneven grid is left to the binary search.
+  StaticTable uneven = searched;
+  uneven.x[100] += 1e-4;
+  uneven.finalize();
+  CHECK(uneven.uniform_dx == 0);
+}
