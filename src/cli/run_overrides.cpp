@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "core/number_format.h"
+
 namespace chutesim::cli {
 namespace {
 
@@ -30,7 +32,7 @@ void applyRunOverrides(const Arguments& args, ScenarioSpec& scene) {
     const double ticks = 1.0 / rate / scene.integration.step_s;
     if (!(rate >= 1 && rate <= 1000) || std::abs(ticks - std::round(ticks)) > 1e-6 * ticks) {
       throw UsageError{"--rate " + *args.value("rate") + ": must be 1-1000 Hz with a period of a whole number of " +
-                       std::to_string(scene.integration.step_s * 1000) + " ms steps"};
+                       formatNumber(scene.integration.step_s * 1000) + " ms steps"};
     }
     scene.release.rate_hz = rate;
   }

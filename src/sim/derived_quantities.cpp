@@ -96,6 +96,7 @@ DerivedQuantities deriveQuantities(const ScenarioSpec& scene, const CapsuleAero&
     d.attach_radius_m += r.norm() / static_cast<double>(arms.size());
     mean_arm += r / static_cast<double>(arms.size());
   }
+  d.attach_arm_m = mean_arm;
   // eq. 11-12: R = -|R| [cos a_hang, 0, sin a_hang] in the pitch plane.
   d.attach_alpha_deg = wrapTwoPi(std::atan2(-mean_arm.z(), -mean_arm.x())) * kRadToDeg;
 

@@ -24,20 +24,8 @@ sdr::PredictorParams predictorParams(const Model& model) {
   v.iyy_kgm2 = s.vehicle.inertia_kgm2(1, 1);
   v.izz_kgm2 = s.vehicle.inertia_kgm2(2, 2);
   v.chute_drag_area_m2 = d.drogue_drag_area_m2;
-  // Mean lever arm of the drogues that fly.
-  Vec3 arm = Vec3::Zero();
-  int n = 0;
-  for (const ParachuteSpec& par : s.parachutes) {
-    if (par.kind != ParachuteKind::kDrogue) continue;
-    for (size_t i = 0; i < par.attach_m.size(); ++i) {
-      bool failed = false;
-      for (const FailureSpec& f : s.failures) failed |= f.parachute == par.name && f.index == static_cast<int>(i);
-      if (failed) continue;
-      arm += par.attach_m[i] - s.vehicle.cg();
-      ++n;
-    }
-  }
-  if (n > 0) arm /= n;
+  // The mean lever arm of the drogues that fly (derived with the hang angle, eq. 11).
+  const Vec3& arm = d.attach_arm_m;
   v.attach_m[0] = arm.x();
   v.attach_m[1] = arm.y();
   v.attach_m[2] = arm.z();

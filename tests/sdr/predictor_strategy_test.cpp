@@ -10,35 +10,16 @@
 
 #include "counting_allocator.h"
 #include "sdr/predictor_strategy.h"
+#include "predictor_test_support.h"
 
 using namespace chutesim::sdr;
+using namespace chutesim::sdr::test;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
-constexpr double kQbar = 2200.0;  // Pa
-constexpr double kVinf = 68.0;    // m/s
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// vehicle.md estimates, with static tables linear across the motion.
-PredictorParams linearParams() {
-  PredictorParams p;
-  p.step_s = 0.01;  // the step these tests' figures and bounds are stated for
-  VehicleModel& m = p.vehicle;
-  m.cm_alpha.n = 2;
-  m.cm_alpha.x[0] = 90.0 * kDeg;
-  m.cm_alpha.x[1] = 240.0 * kDeg;
-  m.cm_alpha.y[0] = -0.111 * (90.0 - 165.0) * kDeg;
-  m.cm_alpha.y[1] = -0.111 * (240.0 - 165.0) * kDeg;
-  m.cn_beta.n = 2;
-  m.cn_beta.x[0] = -60.0 * kDeg;
-  m.cn_beta.x[1] = 60.0 * kDeg;
-  m.cn_beta.y[0] = -0.107 * (-60.0 - 0.295) * kDeg;
-  m.cn_beta.y[1] = -0.107 * (60.0 - 0.295) * kDeg;
-  return p;
-}
 
 NavState navFrom(const RotState& s, double time_to_close, bool open = true) {
   NavState nav;

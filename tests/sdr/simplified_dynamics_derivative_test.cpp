@@ -5,14 +5,12 @@
 #include <cmath>
 
 #include "sdr/simplified_dynamics.h"
+#include "predictor_test_support.h"
 
 using namespace chutesim::sdr;
+using namespace chutesim::sdr::test;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
-constexpr double kQbar = 2200.0;  // Pa
-constexpr double kVinf = 68.0;    // m/s
 constexpr double kHang = 147.0 * kDeg;
 constexpr double kR = 3.0;        // m
 

@@ -1,0 +1,30 @@
+#pragma once
+// Shared conditions of the predictor tests: the steady descent under one drogue of vehicle.md and a
+// vehicle whose static tables are linear across the motion (paper II.A slopes and trims).
+#include "sdr/predictor_strategy.h"
+
+namespace chutesim::sdr::test {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+constexpr double kQbar = 2200.0;  // Pa, one-drogue descent at 8000 ft
+constexpr double kVinf = 68.0;    // m/s
+
+inline PredictorParams linearParams() {
+  PredictorParams p;
+  p.step_s = 0.01;  // the step these tests' figures and bounds are stated for
+  VehicleModel& m = p.vehicle;
+  m.cm_alpha.n = 2;
+  m.cm_alpha.x[0] = 90.0 * kDeg;
+  m.cm_alpha.x[1] = 240.0 * kDeg;
+  m.cm_alpha.y[0] = -0.111 * (90.0 - 165.0) * kDeg;
+  m.cm_alpha.y[1] = -0.111 * (240.0 - 165.0) * kDeg;
+  m.cn_beta.n = 2;
+  m.cn_beta.x[0] = -60.0 * kDeg;
+  m.cn_beta.x[1] = 60.0 * kDeg;
+  m.cn_beta.y[0] = -0.107 * (-60.0 - 0.295) * kDeg;
+  m.cn_beta.y[1] = -0.107 * (60.0 - 0.295) * kDeg;
+  return p;
+}
+
+}  // namespace chutesim::sdr::test
