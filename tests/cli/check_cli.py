@@ -59,6 +59,27 @@ for key in ("release_time_s", "min_alpha_total_deg", "apex_forward", "alpha_at_b
 check(s["energy_at_release_J"] >= 0, "energy at release is not negative (eq. 30 sign)")
 check(abs(s["release_time_s"] - s["window_open_time_s"] - 0.07) < 1e-9, "time strategy releases at window open + latency")
 
+# Every strategy, through the command line, releases inside the window (issue: end to end).
+for strategy in ("time", "baseline", "modified", "predictor"):
+    sout = os.path.join(work, "strategy_" + strategy)
+    rs = run("run", "scenes/drogue_failure.xml", "--strategy", strategy, "--out", sout)
+    with open(os.path.join(sout, "summary.json")) as f:
+        sj = json.load(f)
+    inside = sj["window_open_time_s"] <= sj["release_command_time_s"] <= sj["window_open_time_s"] + 5.0
+    check(rs.returncode == 0 and sj["strategy"] == strategy and inside,
+          f"run --strategy {strategy} releases inside the window ({sj['release_reason']} at "
+          f"+{sj['release_command_time_s'] - sj['window_open_time_s']:.3f} s)")
+p = run("predict", "scenes/drogue_failure.xml", "--alpha", "150", "--beta", "2", "--rates", "5,-10,8",
+        "--qbar", "2200", "--vinf", "68", "--window", "5", "--curve", os.path.join(work, "curve.csv"))
+pj = json.loads(p.stdout)
+check(p.returncode == 0 and 0 <= pj["t_go_s"] <= 5 and pj["energy_min_J"] <= pj["energy_now_J"] and pj["steps"] > 0,
+      "predict prints t_go_s, energy_now_J >= energy_min_J, steps")
+with open(os.path.join(work, "curve.csv")) as f:
+    curve = list(csv.DictReader(f))
+# The t = 0 point and one point per 25 ms predictor step across the 5 s window.
+check(len(curve) == round(5.0 / 0.025) + 1 and list(curve[0].keys()) == ["t_s", "alpha_deg", "beta_deg", "p_dps", "q_dps", "r_dps", "energy_J"],
+      f"predict --curve writes the trajectory ({len(curve)} points)")
+
 # Determinism through the real file writer: the same seed gives a byte-identical timeseries.csv.
 out2 = os.path.join(work, "run2")
 run("run", "scenes/drogue_failure.xml", "--out", out2, "--seed", "3")
@@ -114,7 +135,7 @@ with open(os.path.join(fault_out, "summary.json")) as f:
     fs = json.load(f)
 check(fs["outcome"] == "numeric_fault" and "drogue_1" in fs["diagnostic"], "summary.json records the fault")
 
-for verb in ("run", "info", "validate", "bench"):
+for verb in ("run", "info", "validate", "bench", "predict"):
     h = run(verb, "--help")
     check(h.returncode == 0 and "usage: chutesim " + verb in h.stdout, f"{verb} --help")
 
