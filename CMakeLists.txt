@@ -54,11 +54,12 @@ chutesim_module(sdr     PUBLIC_DEPS chutesim_core)
 # and cos of one angle fuse). Results are unchanged: IEEE sqrt is exact, and errno is never read.
 target_compile_options(chutesim_sdr PRIVATE -fno-math-errno)
 chutesim_module(nav     PUBLIC_DEPS chutesim_core chutesim_aero chutesim_sdr)
+chutesim_module(mc      PUBLIC_DEPS chutesim_core chutesim_scene chutesim_aero chutesim_sim)
 chutesim_module(sim     PUBLIC_DEPS chutesim_core chutesim_aero chutesim_scene chutesim_sdr chutesim_nav PRIVATE_DEPS chutesim_physics)
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(chutesim ${CLI_SOURCES})
-target_link_libraries(chutesim PRIVATE chutesim_sim chutesim_scene chutesim_aero chutesim_core)
+target_link_libraries(chutesim PRIVATE chutesim_mc chutesim_sim chutesim_scene chutesim_aero chutesim_core)
 target_compile_definitions(chutesim PRIVATE CHUTESIM_VERSION="${PROJECT_VERSION}")
 
 if(CHUTESIM_FUZZ)

@@ -4,6 +4,7 @@ chutesim_test(scene   LIBS chutesim_scene chutesim_aero chutesim_core)
 chutesim_test(physics LIBS chutesim_physics chutesim_core PkgConfig::BULLET)
 chutesim_test(sdr     LIBS chutesim_sdr chutesim_core)
 chutesim_test(nav     LIBS chutesim_nav chutesim_aero chutesim_sdr chutesim_core)
+chutesim_test(mc      LIBS chutesim_mc chutesim_sim chutesim_scene chutesim_aero chutesim_core)
 chutesim_test(sim     LIBS chutesim_sim chutesim_scene chutesim_aero chutesim_core)
 
 # The command line end to end: the issue's "done when" figures, the run's files, determinism through
@@ -13,3 +14,9 @@ add_test(NAME cli
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_cli.py
                  $<TARGET_FILE:chutesim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
+
+# Campaigns end to end: threads, kill -9 and resume, shards and merge, the Slurm script.
+add_test(NAME mc_cli
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_mc.py
+                 $<TARGET_FILE:chutesim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mc_work)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/mc_work)

@@ -14,7 +14,8 @@ case "$mode" in
 esac
 
 packages=(build-essential cmake pkg-config libbullet-dev libbullet-extras-dev libeigen3-dev
-          libtinyxml2-dev libassimp-dev doctest-dev libpng-dev libosmesa6-dev ffmpeg python3)
+          libtinyxml2-dev libassimp-dev doctest-dev libpng-dev libosmesa6-dev ffmpeg python3
+          librandom123-dev)
 
 missing=()
 for p in "${packages[@]}"; do

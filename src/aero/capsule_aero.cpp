@@ -138,6 +138,9 @@ CapsuleAero CapsuleAero::load(const CapsuleAeroSpec& spec) {
   if (!std::isfinite(spec.cmq_factor) || !spec.cg_m.allFinite() || !spec.moment_reference_m.allFinite()) {
     throw InputError(spec.loc, "cmq factor, CG and moment reference point must be finite");
   }
+  for (const double factor : {spec.ca_factor, spec.cn_factor, spec.cm_factor, spec.cy_factor, spec.cn_beta_factor}) {
+    if (!std::isfinite(factor)) throw InputError(spec.loc, "aero coefficient factors must be finite");
+  }
 
   CapsuleAero aero;
   aero.m_spec = spec;
@@ -171,9 +174,10 @@ void CapsuleAero::staticCoefficients(const Vec3& v_hat, double mach, Vec3* force
   const bool near_half = cos_phi >= 0.0;
   const double alpha_deg = near_half ? at_deg : kAlphaPeriodDeg - at_deg;
   const double sign_p = near_half ? 1.0 : -1.0;
-  const double ca = m_alpha.eval(kCA, alpha_deg, mach);
-  const double cn_pitch = sign_p * m_alpha.eval(kCN, alpha_deg, mach);
-  const double cm_pitch = sign_p * m_alpha.eval(kCmMrp, alpha_deg, mach);
+  // The dispersion factors of the spec scale the table values here, before any CG transfer.
+  const double ca = m_spec.ca_factor * m_alpha.eval(kCA, alpha_deg, mach);
+  const double cn_pitch = sign_p * (m_spec.cn_factor * m_alpha.eval(kCN, alpha_deg, mach));
+  const double cm_pitch = sign_p * (m_spec.cm_factor * m_alpha.eval(kCmMrp, alpha_deg, mach));
 
   // Yaw cut (alpha = 180 deg): phi = +90 deg is beta = 180 - aT with n_hat = +y, m_hat = -z, so CN = -CY,
   // Cm = -Cn; phi = -90 deg is beta = aT - 180 with n_hat = -y, m_hat = +z, so CN = CY, Cm = Cn. Below
@@ -182,8 +186,8 @@ void CapsuleAero::staticCoefficients(const Vec3& v_hat, double mach, Vec3* force
   if (at_deg >= 90.0) {
     const double beta_deg = sin_phi >= 0.0 ? 180.0 - at_deg : at_deg - 180.0;
     const double sign_y = sin_phi >= 0.0 ? -1.0 : 1.0;
-    cn_yaw = sign_y * m_beta.eval(kCY, beta_deg, mach);
-    cm_yaw = sign_y * m_beta.eval(kCnMrp, beta_deg, mach);
+    cn_yaw = sign_y * (m_spec.cy_factor * m_beta.eval(kCY, beta_deg, mach));
+    cm_yaw = sign_y * (m_spec.cn_beta_factor * m_beta.eval(kCnMrp, beta_deg, mach));
   }
 
   // Blend with cos^2 phi on the pitch cut and sin^2 phi on the yaw cut; CA has only the pitch cut.

@@ -45,6 +45,17 @@ struct CapsuleAeroSpec {
   Vec3 cg_m = Vec3(1.0, 0.0, 0.0);                  // structural frame
   Vec3 moment_reference_m = Vec3(1.0, 0.0, 0.0);    // structural frame
   double cmq_factor = 1.0;                           // scales the Cmq table (dispersion)
+  // Dispersion factors on the static coefficients at the MRP, applied before the CG transfer (so a CG
+  // offset moves the scaled forces): CA, CN and Cm of the alpha table (pitch cut), CY and Cn of the
+  // beta table (yaw cut). Where the pitch cut stands in for the yaw cut (aT < 90 deg) it carries
+  // cn_factor and cm_factor. With cn_factor != cy_factor (or cm_factor != cn_beta_factor) the blend
+  // steps by the difference at aT = 90 deg, phi != 0 (the tables agree there only unscaled).
+  // A factor of exactly 1 changes no bit (x * 1.0 == x in IEEE arithmetic).
+  double ca_factor = 1.0;
+  double cn_factor = 1.0;
+  double cm_factor = 1.0;
+  double cy_factor = 1.0;
+  double cn_beta_factor = 1.0;
   SourceLoc loc;
 };
 

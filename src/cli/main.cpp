@@ -21,6 +21,8 @@ constexpr Verb kVerbs[] = {
     {"run", chutesim::cli::verbRun, "fly one case of a scene and write its time history, events and summary"},
     {"info", chutesim::cli::verbInfo, "print quantities derived from a scene: trim, hang angle, descent, periods"},
     {"validate", chutesim::cli::verbValidate, "check a scene and its assets and say what is wrong"},
+    {"mc", chutesim::cli::verbMc, "fly a Monte Carlo campaign: dispersed cases x strategies, paired"},
+    {"merge", chutesim::cli::verbMerge, "merge the folders of campaign shards, checking every case is there once"},
     {"predict", chutesim::cli::verbPredict, "run the numeric predictor once from a given state (checks a decision by hand)"},
     {"bench", chutesim::cli::verbBench, "measure the cost per physics step and the real-time factor"},
 };

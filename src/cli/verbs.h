@@ -12,5 +12,7 @@ int verbInfo(const Args& args);
 int verbValidate(const Args& args);
 int verbBench(const Args& args);
 int verbPredict(const Args& args);
+int verbMc(const Args& args);
+int verbMerge(const Args& args);
 
 }  // namespace chutesim::cli

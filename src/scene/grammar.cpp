@@ -80,7 +80,8 @@ std::vector<ElementRule> buildRules() {
                     {"initial", C::kRequired},
                     {"failure", C::kList},
                     {"integration", C::kOptional},
-                    {"gravity", C::kOptional}}});
+                    {"gravity", C::kOptional},
+                    {"dispersion", C::kList}}});
   rules.push_back({"include",
                    "Reads another scene file as the BASE of this one; this file OVERRIDES it (see the merge "
                    "rule). Must come before every other element. Later includes override earlier ones.",
@@ -274,6 +275,24 @@ std::vector<ElementRule> buildRules() {
                    {}});
   rules.push_back({"gravity", "Uniform gravity.",
                    {quantity("value", D::kAcceleration, "Acceleration of gravity.").req().ge(0).le(30)},
+                   {}});
+  // The draw's parameters take the dimension of the path (dimensionless in scale mode), which the
+  // table cannot know, so they are text here and parsed as quantities by the builder.
+  rules.push_back({"dispersion",
+                   "A Monte Carlo dispersion of one input, drawn per case (see the Dispersions section). LIST, at most "
+                   "256, applied in order; each path at most once.",
+                   {text("path", "What to disperse, e.g. vehicle.mass, parachute.drogue.stage.2.drag_area.").req(),
+                    choice("distribution", {"normal", "truncated_normal", "uniform", "choice"}, "Distribution of the draw.")
+                        .req(),
+                    choice("mode", {"add", "scale", "set"},
+                           "add: nominal + draw; scale: nominal * draw (dimensionless); set: the draw.")
+                        .def("add"),
+                    text("mean", "Mean of the draw (normal, truncated_normal); default 0 (add), 1 (scale); required for set."),
+                    text("sigma", "Standard deviation of the (untruncated) draw: >= 0 for normal, > 0 for truncated_normal."),
+                    text("min", "Lower bound of the draw (truncated_normal, uniform)."),
+                    text("max", "Upper bound of the draw (truncated_normal, uniform), > min."),
+                    text("values", "choice: comma-separated, equally likely values of the draw."),
+                    text("unit", "Unit of the values written without one; default: the path's default unit.")},
                    {}});
   return rules;
 }

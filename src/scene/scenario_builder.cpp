@@ -3,10 +3,12 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 #include "core/input_error.h"
 #include "core/number_format.h"
 #include "scene/attribute_value.h"
+#include "scene/quantity.h"
 #include "scene/scene_path.h"
 
 namespace chutesim {
@@ -83,6 +85,8 @@ constexpr std::size_t kMaxCanopiesPerKind = 16;
 constexpr std::size_t kMaxStages = 16;
 constexpr std::size_t kMaxWindPoints = 10000;
 constexpr std::size_t kMaxFailures = 64;
+constexpr std::size_t kMaxDispersions = 256;
+constexpr std::size_t kMaxChoiceValues = 1000;
 
 // The children of a tag, refused at the first one past the limit.
 std::vector<const XmlNode*> limitedChildren(const ElementReader& element, const std::string& tag, std::size_t limit) {
@@ -249,6 +253,152 @@ void checkRecordCount(const IntegrationSpec& integration, double max_time_s) {
   }
 }
 
+// The dispersion's path, checked against the path grammar and against this scenario's parachutes
+// and stages (which are read before the dispersions).
+const DispersionPathRule& checkDispersionPath(const ElementReader& d, const ScenarioSpec& spec) {
+  const std::string path = d.text("path");
+  const auto match = matchDispersionPath(path);
+  if (!match) {
+    throw InputError(d.where("path"), "unknown dispersion path '" + path +
+                                          "' (valid paths include vehicle.mass, vehicle.inertia.yy, initial.rates.q, "
+                                          "parachute.<name>.stage.<k>.drag_area, wind.speed_scale; scenes/README.md "
+                                          "lists them all)");
+  }
+  if (!match->parachute.empty()) {
+    const ParachuteSpec* chute = nullptr;
+    std::string names;
+    for (const auto& p : spec.parachutes) {
+      if (p.name == match->parachute) chute = &p;
+      names += (names.empty() ? "" : ", ") + p.name;
+    }
+    if (chute == nullptr) {
+      throw InputError(d.where("path"), "dispersion path '" + path + "': no parachute named '" + match->parachute +
+                                            "' (parachutes: " + names + ")");
+    }
+    if (match->stage > chute->stages.size()) {
+      throw InputError(d.where("path"), "dispersion path '" + path + "': parachute '" + chute->name + "' has " +
+                                            std::to_string(chute->stages.size()) + " stage(s); k is 1-based");
+    }
+  }
+  return *match->rule;
+}
+
+// P(lo <= X <= hi) for X ~ N(mean, sigma^2).
+double normalMass(double mean, double sigma, double lo, double hi) {
+  const double k = 1.0 / (sigma * std::sqrt(2.0));
+  return 0.5 * (std::erfc((lo - mean) * k) - std::erfc((hi - mean) * k));
+}
+
+DispersionSpec readDispersion(const ElementReader& d, const ScenarioSpec& spec) {
+  using Dist = DispersionSpec::Distribution;
+  using Mode = DispersionSpec::Mode;
+  DispersionSpec out;
+  out.path = d.text("path");
+  out.loc = d.loc();
+  const DispersionPathRule& rule = checkDispersionPath(d, spec);
+  const std::string mode = d.text("mode");
+  out.mode = mode == "scale" ? Mode::kScale : mode == "set" ? Mode::kSet : Mode::kAdd;
+  const std::string dist = d.text("distribution");
+  out.dist = dist == "truncated_normal" ? Dist::kTruncatedNormal
+             : dist == "uniform"        ? Dist::kUniform
+             : dist == "choice"         ? Dist::kChoice
+                                        : Dist::kNormal;
+
+  // The draw's dimension: the path's, except in scale mode (a factor). Its unit: unit="...", else
+  // the dimension's default (deg for angles, as everywhere in a scene).
+  const Dimension dim = out.mode == Mode::kScale ? Dimension::kNone : rule.dimension;
+  const std::string dim_text = std::string(dimensionName(dim)) + " (units: " + unitsOf(dim) + ")";
+  std::string unit(defaultUnitFor(dim));
+  if (d.has("unit")) {
+    unit = d.text("unit");
+    const auto info = lookupUnit(unit);
+    const std::string takes = "path '" + out.path + "' in " + mode + " mode takes a " + dim_text;
+    if (!info) throw InputError(d.where("unit"), "unknown unit '" + unit + "'; " + takes);
+    if (info->dimension != dim) {
+      throw InputError(d.where("unit"), "unit '" + unit + "' is of " + std::string(dimensionName(info->dimension)) +
+                                            ", but " + takes);
+    }
+  }
+  const auto quantity = [&](const std::string& name, const std::string& text) {
+    return parseQuantity(text, dim, unit, name, d.where(name)).si;
+  };
+  const auto number = [&](const std::string& name) { return quantity(name, d.text(name)); };
+
+  // Exactly the attributes the distribution uses, so that a misplaced one is not silently ignored.
+  const bool normal_like = out.dist == Dist::kNormal || out.dist == Dist::kTruncatedNormal;
+  const bool bounded = out.dist == Dist::kTruncatedNormal || out.dist == Dist::kUniform;
+  const auto uses = [&](const std::string& name) {
+    if (name == "mean" || name == "sigma") return normal_like;
+    if (name == "min" || name == "max") return bounded;
+    return out.dist == Dist::kChoice;  // values
+  };
+  for (const std::string name : {"mean", "sigma", "min", "max", "values"}) {
+    if (d.has(name) && !uses(name)) {
+      throw InputError(d.where(name), "attribute '" + name + "' does not apply to distribution=\"" + dist + "\"");
+    }
+    const bool needed = uses(name) && (name != "mean" || out.mode == Mode::kSet);
+    if (needed && !d.has(name)) {
+      throw InputError(d.loc(), "missing attribute '" + name + "' (required with distribution=\"" + dist + "\"" +
+                                    (name == "mean" ? " and mode=\"set\")" : ")"));
+    }
+  }
+
+  if (normal_like) {
+    out.mean = d.has("mean") ? number("mean") : out.mode == Mode::kScale ? 1.0 : 0.0;
+    out.sigma = number("sigma");
+    const bool ok = out.dist == Dist::kNormal ? out.sigma >= 0.0 : out.sigma > 0.0;
+    if (!ok) {
+      throw InputError(d.where("sigma"), std::string("attribute 'sigma' must be ") +
+                                             (out.dist == Dist::kNormal ? ">= 0" : "> 0") + " (" + dim_text + ")");
+    }
+  }
+  if (bounded) {
+    out.min = number("min");
+    out.max = number("max");
+    if (!(out.max > out.min)) {
+      throw InputError(d.where("max"), "attribute 'max' must be greater than 'min' (" + formatNumber(out.max) +
+                                           " vs " + formatNumber(out.min) + " in SI)");
+    }
+  }
+  // Truncated normal draws are resampled (mc/dispersion.cpp); bounds holding at least 2% of the
+  // normal's probability make running out of the 1000 resamples a (0.98)^1000 < 2e-9 event.
+  if (out.dist == Dist::kTruncatedNormal && !(normalMass(out.mean, out.sigma, out.min, out.max) >= 0.02)) {
+    throw InputError(d.loc(), "truncated_normal: [min, max] holds " +
+                                  formatNumber(normalMass(out.mean, out.sigma, out.min, out.max)) +
+                                  " of the normal's probability; at least 0.02 is needed (widen the bounds or move the mean)");
+  }
+  if (out.dist == Dist::kChoice) {
+    const std::string text = d.text("values");
+    std::size_t start = 0;
+    while (start <= text.size()) {
+      const std::size_t comma = std::min(text.find(',', start), text.size());
+      if (out.values.size() == kMaxChoiceValues) {
+        throw InputError(d.where("values"), "more than " + std::to_string(kMaxChoiceValues) + " values; that is the limit");
+      }
+      out.values.push_back(quantity("values", text.substr(start, comma - start)));
+      start = comma + 1;
+    }
+  }
+  return out;
+}
+
+// Every <dispersion>, in order; a path may be dispersed only once (each path keys its own random
+// stream, so two dispersions of one path would draw the same numbers).
+std::vector<DispersionSpec> readDispersions(const ElementReader& root, const ScenarioSpec& spec) {
+  std::vector<DispersionSpec> out;
+  std::map<std::string, int> first_line;
+  for (const XmlNode* n : limitedChildren(root, "dispersion", kMaxDispersions)) {
+    const ElementReader d(*n);
+    out.push_back(readDispersion(d, spec));
+    const auto [it, inserted] = first_line.emplace(out.back().path, d.where("path").line);
+    if (!inserted) {
+      throw InputError(d.where("path"), "dispersion path '" + out.back().path + "' is already dispersed (line " +
+                                            std::to_string(it->second) + "); combine them into one <dispersion>");
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 BuiltScenario buildScenario(const XmlNode& scene, const std::string& path) {
@@ -319,6 +469,7 @@ BuiltScenario buildScenario(const XmlNode& scene, const std::string& path) {
   checkRecordCount(spec.integration, spec.sequence.max_time_s);
   checkRateGroups(spec);
   if (const XmlNode* g = root.child("gravity")) spec.gravity_mps2 = ElementReader(*g).number("value");
+  spec.dispersions = readDispersions(root, spec);
   return built;
 }
 

@@ -20,6 +20,7 @@
 #include "aero/wind_profile.h"
 #include "core/source_loc.h"
 #include "core/vec.h"
+#include "scene/dispersion_spec.h"
 
 namespace chutesim {
 
@@ -151,6 +152,8 @@ struct ScenarioSpec {
   std::vector<FailureSpec> failures;
   IntegrationSpec integration;
   double gravity_mps2 = kStandardGravity;
+  // Per-case Monte Carlo dispersions, applied in order by mc::disperse(); empty = nominal only.
+  std::vector<DispersionSpec> dispersions;
 };
 
 }  // namespace chutesim

@@ -1,0 +1,102 @@
+// chutesim mc SCENE --cases N [--strategies LIST] [--threads T] [--out DIR] [--shard K/N] [--resume] [--seed S]
+#include <charconv>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "cli/arguments.h"
+#include "cli/progress_bar.h"
+#include "cli/verbs.h"
+#include "mc/campaign.h"
+#include "mc/campaign_summary.h"
+#include "scene/scenario_reader.h"
+
+namespace chutesim::cli {
+namespace {
+
+std::vector<std::string> strategyList(const std::string& text) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = text.find(',', start);
+    const std::string s = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (s != "time" && s != "baseline" && s != "modified" && s != "predictor" && s != "oracle") {
+      throw UsageError{"--strategies: unknown strategy '" + s + "' (time, baseline, modified, predictor, oracle)"};
+    }
+    for (const std::string& seen : out) {
+      if (seen == s) throw UsageError{"--strategies: '" + s + "' twice"};
+    }
+    out.push_back(s);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+// "K/N" with 0 <= K < N.
+void shard(const std::string& text, int* k, int* n) {
+  const size_t slash = text.find('/');
+  const auto parse = [&](const std::string& s, int* out) {
+    const auto res = std::from_chars(s.data(), s.data() + s.size(), *out);
+    return res.ec == std::errc() && res.ptr == s.data() + s.size() && !s.empty();
+  };
+  if (slash == std::string::npos || !parse(text.substr(0, slash), k) || !parse(text.substr(slash + 1), n) || *n < 1 ||
+      *k < 0 || *k >= *n) {
+    throw UsageError{"--shard wants K/N with 0 <= K < N, got '" + text + "'"};
+  }
+}
+
+}  // namespace
+
+int verbMc(const Args& args) {
+  const std::vector<OptionDecl> decls = {
+      {"cases", true, "number of dispersed cases (all shards together)"},
+      {"strategies", true, "comma-separated: time,baseline,modified,predictor[,oracle] (default: the first four)"},
+      {"threads", true, "worker threads (default: the cores of the machine)"},
+      {"out", true, "campaign folder (default out/mc): cases.csv, failures.csv, summary.json"},
+      {"shard", true, "K/N: fly only the cases with index mod N == K (0-based), for clusters"},
+      {"resume", false, "keep the finished rows of an interrupted run in --out and fly the rest"},
+      {"seed", true, "campaign seed (default 1): case k's dispersions are drawn from (seed, k, path)"},
+      {"help", false, "this text"},
+  };
+  const Arguments a(args, decls);
+  if (a.has("help")) {
+    std::cout << "usage: chutesim mc SCENE --cases N [--strategies LIST] [--threads T] [--out DIR] [--shard K/N]\n"
+                 "                   [--resume] [--seed S]\n\n"
+                 "Flies N dispersed cases of SCENE (its <dispersion> elements), each by every strategy on the\n"
+                 "same dispersed case. Rows are appended to DIR/cases.csv as they finish; failed cases go to\n"
+                 "DIR/failures.csv and the campaign goes on; DIR/summary.json and the printed table give, per\n"
+                 "strategy, the count below 90 deg total AoA with its exact 95 % interval, percentiles, attitude\n"
+                 "at bag extraction, and paired exact McNemar tests. Merge shards with chutesim merge.\n\n"
+              << optionsHelp(decls);
+    return 0;
+  }
+  if (a.positional().size() != 1) throw UsageError{"needs exactly one SCENE"};
+  mc::CampaignOptions o;
+  o.cases = static_cast<long>(a.unsignedValue("cases", 0));
+  if (o.cases < 1 || o.cases > 10000000) throw UsageError{"--cases must be 1 to 10,000,000"};
+  if (const auto s = a.value("strategies")) o.strategies = strategyList(*s);
+  o.threads = static_cast<int>(a.unsignedValue("threads", std::max(1u, std::thread::hardware_concurrency())));
+  if (o.threads < 1 || o.threads > 256) throw UsageError{"--threads must be 1 to 256"};
+  o.out_dir = a.value("out").value_or("out/mc");
+  if (const auto s = a.value("shard")) shard(*s, &o.shard_index, &o.shard_count);
+  o.resume = a.has("resume");
+  o.seed = a.unsignedValue("seed", 1);
+  const ScenarioSpec scene = readScenario(a.positional()[0]);
+
+  ProgressBar bar("mc");
+  const mc::CampaignReport report = mc::runCampaign(scene, o, [&bar](long done, long total) {
+    bar.update(static_cast<int>(done), static_cast<int>(total));
+  });
+  const std::filesystem::path out(o.out_dir);
+  const mc::CampaignSummary summary = mc::summarizeCases((out / "cases.csv").string());
+  std::ofstream((out / "summary.json").string(), std::ios::binary) << mc::summaryJson(summary);
+  std::cout << "chutesim mc: " << a.positional()[0] << "  shard " << o.shard_index << "/" << o.shard_count << ", "
+            << report.cases_in_shard << " cases x " << o.strategies.size() << " strategies; " << report.rows_written
+            << " rows flown, " << report.rows_resumed << " resumed, " << report.failures << " failed\n";
+  mc::printSummary(summary, std::cout);
+  return 0;
+}
+
+}  // namespace chutesim::cli

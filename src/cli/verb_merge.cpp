@@ -1,0 +1,111 @@
+// chutesim merge DIR... --out DIR [--cases N]
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+
+#include "cli/arguments.h"
+#include "cli/verbs.h"
+#include "mc/campaign_files.h"
+#include "mc/campaign_summary.h"
+
+namespace chutesim::cli {
+namespace {
+
+std::vector<std::string> lines(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::vector<std::string> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty()) out.push_back(line);
+  }
+  return out;
+}
+
+}  // namespace
+
+int verbMerge(const Args& args) {
+  const std::vector<OptionDecl> decls = {
+      {"out", true, "folder of the merged campaign"},
+      {"cases", true, "cases the campaign should have (default: the highest case index + 1)"},
+      {"help", false, "this text"},
+  };
+  const Arguments a(args, decls);
+  if (a.has("help")) {
+    std::cout << "usage: chutesim merge DIR... --out DIR [--cases N]\n\n"
+                 "Merges the cases.csv and failures.csv of campaign shards into one folder, sorted by case and\n"
+                 "strategy, and writes its summary.json. Every (case, strategy) must be present exactly once:\n"
+                 "duplicates are an error, and gaps are listed (exit code 1).\n\n"
+              << optionsHelp(decls);
+    return 0;
+  }
+  if (a.positional().empty()) throw UsageError{"needs at least one campaign DIR"};
+  const auto out_dir = a.value("out");
+  if (!out_dir) throw UsageError{"needs --out DIR"};
+  namespace fs = std::filesystem;
+  std::string header;
+  std::vector<std::string> strategies;
+  std::map<std::pair<long, std::string>, std::string> rows;
+  std::vector<std::string> failure_rows;
+  for (const std::string& dir : a.positional()) {
+    const std::vector<std::string> c = lines((fs::path(dir) / "cases.csv").string());
+    if (c.empty()) throw std::runtime_error(dir + "/cases.csv is empty");
+    if (header.empty()) header = c[0];
+    if (c[0] != header) throw std::runtime_error(dir + "/cases.csv: its header differs from the first shard's");
+    for (size_t i = 1; i < c.size(); ++i) {
+      const std::vector<std::string> f = mc::splitCsv(c[i]);
+      const std::pair<long, std::string> key{std::stol(f.at(0)), f.at(1)};
+      if (std::find(strategies.begin(), strategies.end(), key.second) == strategies.end()) strategies.push_back(key.second);
+      if (!rows.emplace(key, c[i]).second) {
+        throw std::runtime_error("case " + std::to_string(key.first) + " " + key.second + " appears twice (" + dir + ")");
+      }
+    }
+    const std::string fpath = (fs::path(dir) / "failures.csv").string();
+    if (fs::exists(fpath)) {
+      const std::vector<std::string> f = lines(fpath);
+      failure_rows.insert(failure_rows.end(), f.size() > 1 ? f.begin() + 1 : f.end(), f.end());
+    }
+  }
+  long expected = static_cast<long>(a.unsignedValue("cases", 0));
+  for (const auto& [key, row] : rows) expected = std::max(expected, key.first + 1);
+  std::vector<std::string> gaps;
+  for (long k = 0; k < expected; ++k) {
+    for (const std::string& s : strategies) {
+      if (!rows.count({k, s})) gaps.push_back(std::to_string(k) + " " + s);
+    }
+  }
+  fs::create_directories(*out_dir);
+  {
+    std::ofstream out((fs::path(*out_dir) / "cases.csv").string(), std::ios::binary);
+    out << header << '\n';
+    for (long k = 0; k < expected; ++k) {
+      for (const std::string& s : strategies) {
+        const auto it = rows.find({k, s});
+        if (it != rows.end()) out << it->second << '\n';
+      }
+    }
+  }
+  std::sort(failure_rows.begin(), failure_rows.end());
+  {
+    std::ofstream out((fs::path(*out_dir) / "failures.csv").string(), std::ios::binary);
+    out << mc::kFailuresHeader << '\n';
+    for (const std::string& f : failure_rows) out << f << '\n';
+  }
+  const mc::CampaignSummary summary = mc::summarizeCases((fs::path(*out_dir) / "cases.csv").string());
+  std::ofstream((fs::path(*out_dir) / "summary.json").string(), std::ios::binary) << mc::summaryJson(summary);
+  std::cout << "chutesim merge: " << a.positional().size() << " folders, " << rows.size() << " rows, " << expected
+            << " cases x " << strategies.size() << " strategies\n";
+  mc::printSummary(summary, std::cout);
+  if (!gaps.empty()) {
+    std::cerr << "chutesim merge: " << gaps.size() << " missing (case strategy):";
+    for (size_t i = 0; i < std::min<size_t>(gaps.size(), 50); ++i) std::cerr << (i ? ", " : " ") << gaps[i];
+    std::cerr << (gaps.size() > 50 ? ", ..." : "") << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace chutesim::cli

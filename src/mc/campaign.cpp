@@ -1,0 +1,155 @@
+#include "mc/campaign.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "core/input_error.h"
+#include "core/number_format.h"
+#include "mc/campaign_files.h"
+#include "mc/dispersion.h"
+#include "sim/model.h"
+#include "sim/oracle.h"
+#include "sim/simulation.h"
+
+namespace chutesim::mc {
+
+std::uint64_t caseSeed(std::uint64_t seed, std::uint64_t case_index) {
+  // splitmix64 finaliser of a combination: distinct, well-mixed seeds per case.
+  std::uint64_t z = seed * 0x9E3779B97F4A7C15ULL + case_index + 0x632BE59BD9B4E019ULL;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+namespace {
+
+// One finished (case, strategy): its row of cases.csv, or a failure.
+struct Finished {
+  long case_index = 0;
+  std::string strategy;
+  std::string row;           // cases.csv line without the newline
+  std::string failure;       // failures.csv line, empty if none
+};
+
+Finished flyStrategy(const Model& model, long case_index, std::uint64_t seed, const std::string& strategy,
+                     const std::vector<DrawnValue>& drawn, const CampaignOptions& options,
+                     const std::vector<std::string>& riser_labels) {
+  const auto start = std::chrono::steady_clock::now();
+  Finished f;
+  f.case_index = case_index;
+  f.strategy = strategy;
+  CaseResult r;
+  if (strategy == "oracle") {
+    const OracleResult o = runOracle(model, seed, options.oracle_grid_s);
+    RunOptions run;
+    run.seed = seed;
+    run.release_offset_s = std::max(o.best_offset_s, 0.0);
+    r = Simulation(model, run).run();
+  } else {
+    Model flown = model;
+    flown.scene.release.strategy = strategy;
+    RunOptions run;
+    run.seed = seed;
+    r = Simulation(flown, run).run();
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  f.row = casesRow(case_index, strategy, seed, drawn, r, riser_labels, wall);
+  if (r.outcome != Outcome::kCompleted) f.failure = failureRow(case_index, strategy, seed, r.diagnostic);
+  return f;
+}
+
+}  // namespace
+
+CampaignReport runCampaign(const ScenarioSpec& nominal, const CampaignOptions& options,
+                           const std::function<void(long, long)>& progress) {
+  namespace fs = std::filesystem;
+  CampaignReport report;
+  fs::create_directories(options.out_dir);
+  const std::string cases_path = (fs::path(options.out_dir) / "cases.csv").string();
+  const std::string failures_path = (fs::path(options.out_dir) / "failures.csv").string();
+  const std::vector<std::string> riser_labels = riserLabels(nominal);
+  const std::string header = casesHeader(nominal, riser_labels);
+
+  // Resume: what is already finished is kept and skipped; a torn last line (kill -9 mid-write) is cut.
+  std::set<std::pair<long, std::string>> done;
+  if (options.resume && fs::exists(cases_path)) {
+    done = finishedRows(cases_path, header);
+    report.rows_resumed = static_cast<long>(done.size());
+  } else {
+    std::ofstream(cases_path, std::ios::binary | std::ios::trunc) << header << '\n';
+    std::ofstream(failures_path, std::ios::binary | std::ios::trunc) << kFailuresHeader << '\n';
+  }
+  std::ofstream cases(cases_path, std::ios::binary | std::ios::app);
+  std::ofstream failures(failures_path, std::ios::binary | std::ios::app);
+  if (!cases || !failures) throw std::runtime_error("cannot write " + options.out_dir);
+
+  std::vector<long> mine;  // this shard's cases: index mod N == K
+  for (long i = 0; i < options.cases; ++i) {
+    if (i % options.shard_count == options.shard_index) mine.push_back(i);
+  }
+  report.cases_in_shard = static_cast<long>(mine.size());
+  const long total_rows = report.cases_in_shard * static_cast<long>(options.strategies.size());
+
+  // Read-only nominal tables, loaded once; every case re-derives only what its dispersions change.
+  std::mutex io;
+  std::atomic<size_t> next{0};
+  long finished_rows = report.rows_resumed;
+  const auto worker = [&] {
+    for (size_t k = next++; k < mine.size(); k = next++) {
+      const long case_index = mine[k];
+      std::vector<std::string> todo;
+      for (const std::string& s : options.strategies) {
+        if (!done.count({case_index, s})) todo.push_back(s);
+      }
+      if (todo.empty()) continue;
+      const std::uint64_t seed = caseSeed(options.seed, static_cast<std::uint64_t>(case_index));
+      std::vector<Finished> results;
+      std::vector<DrawnValue> drawn;
+      try {
+        const ScenarioSpec dispersed = disperse(nominal, options.seed, static_cast<std::uint64_t>(case_index), &drawn);
+        const Model model = buildModel(dispersed);
+        for (const std::string& s : todo) results.push_back(flyStrategy(model, case_index, seed, s, drawn, options, riser_labels));
+      } catch (const std::exception& e) {
+        // A dispersed case that cannot be built (e.g. a negative mass drawn) fails; the campaign goes on.
+        for (const std::string& s : todo) {
+          Finished f;
+          f.case_index = case_index;
+          f.strategy = s;
+          CaseResult failed;
+          failed.outcome = Outcome::kNumericFault;
+          failed.diagnostic = e.what();
+          f.row = casesRow(case_index, s, seed, drawn, failed, riser_labels, 0.0);
+          f.failure = failureRow(case_index, s, seed, e.what());
+          results.push_back(f);
+        }
+      }
+      const std::lock_guard<std::mutex> lock(io);
+      for (const Finished& f : results) {
+        cases << f.row << '\n';
+        if (!f.failure.empty()) {
+          failures << f.failure << '\n';
+          ++report.failures;
+        }
+        ++report.rows_written;
+        ++finished_rows;
+      }
+      cases.flush();
+      failures.flush();
+      if (progress) progress(finished_rows, total_rows);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::max(options.threads, 1); ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  return report;
+}
+
+}  // namespace chutesim::mc

@@ -1,0 +1,140 @@
+#include "mc/campaign_files.h"
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <string_view>
+
+#include "core/number_format.h"
+
+namespace chutesim::mc {
+namespace {
+
+std::string quotedField(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += "\"\"";
+    else if (c == '\n' || c == '\r') out += ' ';
+    else out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+std::vector<std::string> riserLabels(const ScenarioSpec& scene) {
+  std::vector<std::string> out;
+  for (const ParachuteSpec& p : scene.parachutes) {
+    for (size_t i = 0; i < p.attach_m.size(); ++i) out.push_back(p.name + "_" + std::to_string(i + 1));
+  }
+  return out;
+}
+
+std::string casesHeader(const ScenarioSpec& scene, const std::vector<std::string>& riser_labels) {
+  std::string h = "case,strategy,seed_key";
+  for (const DispersionSpec& d : scene.dispersions) h.append(",").append(d.path);
+  h += ",outcome,release_reason,window_open_time_s,release_command_time_s,release_time_s,min_alpha_total_deg,"
+       "apex_forward,alpha_at_bag_extraction_deg,beta_at_bag_extraction_deg,energy_at_release_J,free_flight_s";
+  for (const std::string& l : riser_labels) h.append(",peak_T_").append(l).append("_N");
+  h += ",wall_time_s";
+  return h;
+}
+
+std::string casesRow(long case_index, const std::string& strategy, std::uint64_t seed_key,
+                     const std::vector<DrawnValue>& drawn, const CaseResult& r,
+                     const std::vector<std::string>& riser_labels, double wall_time_s) {
+  std::string row;
+  const auto field = [&row](std::string_view text) {
+    if (!row.empty()) row.push_back(',');
+    row.append(text);
+  };
+  const auto number = [&field](double v) { field(formatNumber(v)); };
+  field(std::to_string(case_index));
+  field(strategy);
+  field(std::to_string(seed_key));
+  for (const DrawnValue& v : drawn) number(v.value);
+  field(outcomeName(r.outcome));
+  field(r.release_reason.empty() ? std::string_view("-") : std::string_view(r.release_reason));
+  for (double v : {r.window_open_time_s, r.release_command_time_s, r.release_time_s, r.min_alpha_total_deg}) number(v);
+  field(r.apex_forward ? "1" : "0");
+  for (double v : {r.alpha_at_bag_extraction_deg, r.beta_at_bag_extraction_deg, r.energy_at_release_J, r.free_flight_s}) {
+    number(v);
+  }
+  for (const std::string& l : riser_labels) {
+    double peak = 0;
+    for (const RiserPeak& p : r.peak_tension) {
+      if (p.name == l) peak = p.tension_N;
+    }
+    number(peak);
+  }
+  number(wall_time_s);
+  return row;
+}
+
+std::string failureRow(long case_index, const std::string& strategy, std::uint64_t seed_key, const std::string& why) {
+  std::string row = std::to_string(case_index);
+  row.append(",").append(strategy).append(",").append(std::to_string(seed_key)).append(",").append(quotedField(why));
+  return row;
+}
+
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string field;
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        field += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        field += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.push_back(field);
+      field.clear();
+    } else {
+      field += c;
+    }
+  }
+  out.push_back(field);
+  return out;
+}
+
+std::set<std::pair<long, std::string>> finishedRows(const std::string& path, const std::string& header) {
+  std::string text;
+  {
+    std::ifstream in(path, std::ios::binary);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  // A row is finished only with its newline: cut a torn tail left by a kill -9 mid-write.
+  const size_t last_newline = text.rfind('\n');
+  const size_t keep = last_newline == std::string::npos ? 0 : last_newline + 1;
+  if (keep != text.size()) std::filesystem::resize_file(path, keep);
+  text.resize(keep);
+  std::set<std::pair<long, std::string>> done;
+  size_t pos = 0;
+  bool first = true;
+  while (pos < text.size()) {
+    const size_t end = text.find('\n', pos);
+    const std::string line = text.substr(pos, end - pos);
+    pos = end + 1;
+    if (first) {
+      if (line != header) throw std::runtime_error(path + ": header differs from this campaign's (another scene or dispersions?)");
+      first = false;
+      continue;
+    }
+    const std::vector<std::string> f = splitCsv(line);
+    if (f.size() < 2) continue;
+    done.insert({std::stol(f[0]), f[1]});
+  }
+  if (first) throw std::runtime_error(path + ": empty; run without --resume");
+  return done;
+}
+
+}  // namespace chutesim::mc

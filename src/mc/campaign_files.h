@@ -1,0 +1,34 @@
+#pragma once
+// The files of a campaign folder: cases.csv (one row per case and strategy, appended as each
+// finishes) and failures.csv (the cases that failed, with their diagnostic).
+#include <cstdint>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "mc/dispersion.h"
+#include "scene/scenario_spec.h"
+#include "sim/case_result.h"
+
+namespace chutesim::mc {
+
+inline constexpr const char* kFailuresHeader = "case,strategy,seed_key,diagnostic";
+
+// Riser labels in the order the simulation creates them ("drogue_1", ...).
+std::vector<std::string> riserLabels(const ScenarioSpec& scene);
+// The header: case, strategy, seed_key, one column per dispersion path, the results, wall_time_s last.
+std::string casesHeader(const ScenarioSpec& scene, const std::vector<std::string>& riser_labels);
+std::string casesRow(long case_index, const std::string& strategy, std::uint64_t seed_key,
+                     const std::vector<DrawnValue>& drawn, const CaseResult& r,
+                     const std::vector<std::string>& riser_labels, double wall_time_s);
+std::string failureRow(long case_index, const std::string& strategy, std::uint64_t seed_key, const std::string& why);
+
+// The (case, strategy) pairs already in a cases.csv whose header is `header`; a torn last line is cut
+// off the file. Throws std::runtime_error if the header differs (another scene or other dispersions).
+std::set<std::pair<long, std::string>> finishedRows(const std::string& path, const std::string& header);
+
+// Splits one CSV line (fields hold no commas or quotes except the quoted diagnostic, handled).
+std::vector<std::string> splitCsv(const std::string& line);
+
+}  // namespace chutesim::mc

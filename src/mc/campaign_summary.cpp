@@ -1,0 +1,150 @@
+#include "mc/campaign_summary.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include "core/number_format.h"
+#include "mc/campaign_files.h"
+
+namespace chutesim::mc {
+namespace {
+
+struct Row {
+  long case_index = 0;
+  bool completed = false;
+  bool apex_forward = false;
+  double min_alpha_total = 0, alpha_bag = 0, beta_bag = 0;
+};
+
+int column(const std::vector<std::string>& header, const std::string& name) {
+  for (size_t i = 0; i < header.size(); ++i) {
+    if (header[i] == name) return static_cast<int>(i);
+  }
+  throw std::runtime_error("cases.csv has no column " + name);
+}
+
+std::string num(double v) { return std::isfinite(v) ? formatNumber(v) : "null"; }
+
+}  // namespace
+
+CampaignSummary summarizeCases(const std::string& cases_csv) {
+  std::ifstream in(cases_csv, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + cases_csv);
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = splitCsv(line);
+  const int c_case = column(header, "case"), c_strategy = column(header, "strategy"), c_outcome = column(header, "outcome");
+  const int c_min = column(header, "min_alpha_total_deg"), c_apex = column(header, "apex_forward");
+  const int c_a = column(header, "alpha_at_bag_extraction_deg"), c_b = column(header, "beta_at_bag_extraction_deg");
+  std::vector<std::string> order;                  // strategies in order of first appearance
+  std::map<std::string, std::map<long, Row>> rows;  // strategy -> case -> row
+  std::set<long> cases;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    const std::vector<std::string> f = splitCsv(line);
+    if (f.size() != header.size()) throw std::runtime_error(cases_csv + ": a row has " + std::to_string(f.size()) + " fields");
+    Row r;
+    r.case_index = std::stol(f[static_cast<size_t>(c_case)]);
+    r.completed = f[static_cast<size_t>(c_outcome)] == "completed";
+    r.apex_forward = f[static_cast<size_t>(c_apex)] == "1";
+    r.min_alpha_total = std::stod(f[static_cast<size_t>(c_min)]);
+    r.alpha_bag = std::stod(f[static_cast<size_t>(c_a)]);
+    r.beta_bag = std::stod(f[static_cast<size_t>(c_b)]);
+    const std::string& s = f[static_cast<size_t>(c_strategy)];
+    if (!rows.count(s)) order.push_back(s);
+    rows[s][r.case_index] = r;
+    cases.insert(r.case_index);
+  }
+  CampaignSummary out;
+  out.cases = static_cast<long>(cases.size());
+  for (const std::string& s : order) {
+    StrategySummary ss;
+    ss.strategy = s;
+    std::vector<double> mins, alphas, betas;
+    for (const auto& [k, r] : rows[s]) {
+      if (!r.completed) {
+        ++ss.failed;
+        continue;
+      }
+      ++ss.n;
+      ss.below_90 += r.apex_forward ? 1 : 0;
+      mins.push_back(r.min_alpha_total);
+      alphas.push_back(r.alpha_bag);
+      betas.push_back(r.beta_bag);
+    }
+    ss.below_90_ci = stats::clopperPearson(ss.below_90, ss.n, 0.95);
+    ss.p0135 = stats::percentile(mins, 0.135);
+    ss.p1 = stats::percentile(mins, 1.0);
+    ss.p5 = stats::percentile(mins, 5.0);
+    ss.p50 = stats::percentile(mins, 50.0);
+    ss.alpha_bag = stats::meanStd(alphas);
+    ss.beta_bag = stats::meanStd(betas);
+    out.strategies.push_back(ss);
+  }
+  // Paired: only the cases both strategies completed.
+  for (size_t i = 0; i < order.size(); ++i) {
+    for (size_t j = i + 1; j < order.size(); ++j) {
+      PairedTest t;
+      t.a = order[i];
+      t.b = order[j];
+      for (const auto& [k, ra] : rows[order[i]]) {
+        const auto it = rows[order[j]].find(k);
+        if (it == rows[order[j]].end() || !ra.completed || !it->second.completed) continue;
+        if (ra.apex_forward && !it->second.apex_forward) ++t.only_a;
+        if (!ra.apex_forward && it->second.apex_forward) ++t.only_b;
+      }
+      t.p = stats::mcnemarExactP(t.only_a, t.only_b);
+      out.pairs.push_back(t);
+    }
+  }
+  return out;
+}
+
+std::string summaryJson(const CampaignSummary& s) {
+  std::string j = "{\n  \"cases\": " + std::to_string(s.cases) + ",\n  \"strategies\": [\n";
+  for (size_t i = 0; i < s.strategies.size(); ++i) {
+    const StrategySummary& t = s.strategies[i];
+    j += "    {\"strategy\": \"" + t.strategy + "\", \"n\": " + std::to_string(t.n) + ", \"failed\": " +
+         std::to_string(t.failed) + ", \"below_90_deg\": " + std::to_string(t.below_90) +
+         ", \"below_90_ci95\": [" + num(t.below_90_ci.lo) + ", " + num(t.below_90_ci.hi) + "]" +
+         ", \"min_alpha_total_pct_deg\": {\"0.135\": " + num(t.p0135) + ", \"1\": " + num(t.p1) + ", \"5\": " +
+         num(t.p5) + ", \"50\": " + num(t.p50) + "}" + ", \"alpha_at_bag_extraction_deg\": {\"mean\": " +
+         num(t.alpha_bag.mean) + ", \"std\": " + num(t.alpha_bag.stddev) + "}" +
+         ", \"beta_at_bag_extraction_deg\": {\"mean\": " + num(t.beta_bag.mean) + ", \"std\": " + num(t.beta_bag.stddev) +
+         "}}" + (i + 1 < s.strategies.size() ? ",\n" : "\n");
+  }
+  j += "  ],\n  \"mcnemar\": [\n";
+  for (size_t i = 0; i < s.pairs.size(); ++i) {
+    const PairedTest& p = s.pairs[i];
+    j += "    {\"a\": \"" + p.a + "\", \"b\": \"" + p.b + "\", \"only_a_apex_forward\": " + std::to_string(p.only_a) +
+         ", \"only_b_apex_forward\": " + std::to_string(p.only_b) + ", \"p_exact\": " + num(p.p) + "}" +
+         (i + 1 < s.pairs.size() ? ",\n" : "\n");
+  }
+  return j + "  ]\n}\n";
+}
+
+void printSummary(const CampaignSummary& s, std::ostream& out) {
+  char line[256];
+  out << "campaign: " << s.cases << " cases\n";
+  std::snprintf(line, sizeof line, "  %-10s %6s %6s %9s %17s %8s %8s %8s %8s %14s %14s\n", "strategy", "N", "failed",
+                "<90 deg", "95% CI", "p0.135", "p1", "p5", "p50", "alpha_bag", "beta_bag");
+  out << line;
+  for (const StrategySummary& t : s.strategies) {
+    std::snprintf(line, sizeof line,
+                  "  %-10s %6ld %6ld %9ld [%6.4f, %6.4f] %8.2f %8.2f %8.2f %8.2f %6.1f +- %4.1f %6.1f +- %4.1f\n",
+                  t.strategy.c_str(), t.n, t.failed, t.below_90, t.below_90_ci.lo, t.below_90_ci.hi, t.p0135, t.p1,
+                  t.p5, t.p50, t.alpha_bag.mean, t.alpha_bag.stddev, t.beta_bag.mean, t.beta_bag.stddev);
+    out << line;
+  }
+  for (const PairedTest& p : s.pairs) {
+    std::snprintf(line, sizeof line, "  McNemar %-10s vs %-10s only-first %4ld  only-second %4ld  p = %.4g\n", p.a.c_str(),
+                  p.b.c_str(), p.only_a, p.only_b, p.p);
+    out << line;
+  }
+}
+
+}  // namespace chutesim::mc

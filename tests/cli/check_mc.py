@@ -1,0 +1,100 @@
+#!/usr/bin/env python3
+"""Campaign reliability end to end, run by ctest: threads, kill -9 and resume, shards and merge,
+and the Slurm script's shard logic with a fake SLURM_ARRAY_TASK_ID.
+
+Usage: check_mc.py CHUTESIM_BINARY SOURCE_DIR WORK_DIR
+Every program is started with an argument vector (never a shell string).
+"""
+import csv
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+chutesim, source, work = sys.argv[1], sys.argv[2], sys.argv[3]
+scene = os.path.join(source, "scenes", "campaigns", "drogue_failure.xml")
+failures = []
+
+
+def check(condition, what):
+    print(("ok   " if condition else "FAIL ") + what)
+    if not condition:
+        failures.append(what)
+
+
+def mc(out, *extra):
+    return subprocess.run([chutesim, "mc", scene, "--cases", "8", "--strategies", "time,baseline", "--out", out, *extra],
+                          capture_output=True, text=True, timeout=600)
+
+
+def rows(folder):
+    """cases.csv rows sorted by (case, strategy), without wall_time_s (the one non-deterministic column)."""
+    with open(os.path.join(folder, "cases.csv"), newline="") as f:
+        r = list(csv.reader(f))
+    header, body = r[0], r[1:]
+    wall = header.index("wall_time_s")
+    strip = lambda row: row[:wall] + row[wall + 1:]
+    return strip(header), sorted((strip(row) for row in body), key=lambda row: (int(row[0]), row[1]))
+
+
+def fresh(name):
+    path = os.path.join(work, name)
+    shutil.rmtree(path, ignore_errors=True)
+    return path
+
+
+one = fresh("one_thread")
+check(mc(one, "--threads", "1").returncode == 0, "mc with 1 thread")
+reference = rows(one)
+check(len(reference[1]) == 16, f"8 cases x 2 strategies = 16 rows ({len(reference[1])})")
+two = fresh("two_threads")
+check(mc(two, "--threads", "2").returncode == 0, "mc with 2 threads")
+check(rows(two) == reference, "1 and 2 threads give identical rows")
+
+# kill -9 in the middle, then --resume: nothing finished is recomputed and the result is the same.
+killed = fresh("killed")
+p = subprocess.Popen([chutesim, "mc", scene, "--cases", "8", "--strategies", "time,baseline", "--out", killed,
+                      "--threads", "1"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+time.sleep(0.8)
+p.send_signal(signal.SIGKILL)
+p.wait()
+with open(os.path.join(killed, "cases.csv"), "a") as f:
+    f.write("7,time,123,torn")  # a row cut mid-write has no newline
+with open(os.path.join(killed, "cases.csv")) as f:
+    finished_before = sum(1 for line in f if line.endswith("\n")) - 1
+r = mc(killed, "--threads", "2", "--resume")
+check(r.returncode == 0, "resume after kill -9")
+check(f"{finished_before} resumed" in r.stdout, f"resume keeps the {finished_before} finished rows: " + r.stdout.splitlines()[0])
+check(rows(killed) == reference, "the resumed cases.csv equals an uninterrupted run (sorted)")
+
+# Shards and merge: any number of shards gives the same result as one run.
+shard_dirs = []
+for k in range(3):
+    d = fresh(f"shard_{k}")
+    check(mc(d, "--shard", f"{k}/3").returncode == 0, f"shard {k}/3")
+    shard_dirs.append(d)
+merged = fresh("merged")
+m = subprocess.run([chutesim, "merge", *shard_dirs, "--out", merged, "--cases", "8"], capture_output=True, text=True)
+check(m.returncode == 0, "merge of 3 shards")
+check(rows(merged) == reference, "merged shards equal one run")
+gap = subprocess.run([chutesim, "merge", shard_dirs[0], shard_dirs[1], "--out", fresh("gap"), "--cases", "8"],
+                     capture_output=True, text=True)
+check(gap.returncode == 1 and "missing" in gap.stderr and "2 time" in gap.stderr, "a missing shard is listed: " + gap.stderr.strip()[:120])
+dup = subprocess.run([chutesim, "merge", shard_dirs[0], shard_dirs[0], "--out", fresh("dup")], capture_output=True, text=True)
+check(dup.returncode != 0 and "twice" in dup.stderr, "a case present twice is an error")
+
+# The Slurm script's shard logic, with a fake array task id (no Slurm needed).
+root = fresh("slurm")
+for k in range(2):
+    env = dict(os.environ, SLURM_ARRAY_TASK_ID=str(k), SLURM_ARRAY_TASK_COUNT="2", CHUTESIM=chutesim)
+    s = subprocess.run(["bash", os.path.join(source, "tools", "slurm_mc.sh"), scene, "8", root, "time,baseline"],
+                       env=env, capture_output=True, text=True, timeout=600)
+    check(s.returncode == 0 and f"shard {k}/2" in s.stdout, f"slurm_mc.sh with SLURM_ARRAY_TASK_ID={k}")
+m2 = subprocess.run([chutesim, "merge", os.path.join(root, "shard_0"), os.path.join(root, "shard_1"),
+                     "--out", os.path.join(root, "merged"), "--cases", "8"], capture_output=True, text=True)
+check(m2.returncode == 0 and rows(os.path.join(root, "merged")) == reference, "the Slurm shards merge to one run")
+
+print(f"mc: {len(failures)} failed" if failures else "mc: all checks passed")
+sys.exit(1 if failures else 0)
