@@ -38,7 +38,8 @@ if [ "$mode" = run ]; then
 else
   ctest --test-dir build --output-on-failure -j "$jobs"
   # The same suite with AddressSanitizer and UndefinedBehaviorSanitizer; any report aborts the test.
-  cmake -S . -B build-san -DCMAKE_BUILD_TYPE=Release -DCHUTESIM_SANITIZE=address,undefined
+  # -O1: the usual level for sanitizers, and it compiles in half the time of -O3.
+  cmake -S . -B build-san -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O1 -DCHUTESIM_SANITIZE=address,undefined
   cmake --build build-san -j "$jobs"
   ctest --test-dir build-san --output-on-failure -j "$jobs"
 fi

@@ -36,7 +36,7 @@ for p in clang-14 libclang-rt-14-dev; do
 done
 
 if [ ! -x build-fuzz/fuzz_$target ] || [ -n "$(find src tests/fuzz -newer build-fuzz/fuzz_$target -name '*.cpp' -o -newer build-fuzz/fuzz_$target -name '*.h' | head -1)" ]; then
-  CXX=clang++-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCHUTESIM_FUZZ=ON -DBUILD_TESTING=OFF >/dev/null
+  CXX=clang++-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g" -DCHUTESIM_FUZZ=ON -DBUILD_TESTING=OFF >/dev/null
   cmake --build build-fuzz -j "$(nproc)" --target fuzz_$target >/dev/null
 fi
 
