@@ -104,21 +104,21 @@ CampaignReport runCampaign(const ScenarioSpec& nominal, const CampaignOptions& o
   const auto worker = [&] {
     for (size_t k = next++; k < mine.size(); k = next++) {
       const long case_index = mine[k];
-      std::vector<std::string> todo;
+      std::vector<std::string> pending;
       for (const std::string& s : options.strategies) {
-        if (!done.count({case_index, s})) todo.push_back(s);
+        if (!done.count({case_index, s})) pending.push_back(s);
       }
-      if (todo.empty()) continue;
+      if (pending.empty()) continue;
       const std::uint64_t seed = caseSeed(options.seed, static_cast<std::uint64_t>(case_index));
       std::vector<Finished> results;
       std::vector<DrawnValue> drawn;
       try {
         const ScenarioSpec dispersed = disperse(nominal, options.seed, static_cast<std::uint64_t>(case_index), &drawn);
         const Model model = buildModel(dispersed);
-        for (const std::string& s : todo) results.push_back(flyStrategy(model, case_index, seed, s, drawn, options, riser_labels));
+        for (const std::string& s : pending) results.push_back(flyStrategy(model, case_index, seed, s, drawn, options, riser_labels));
       } catch (const std::exception& e) {
         // A dispersed case that cannot be built (e.g. a negative mass drawn) fails; the campaign goes on.
-        for (const std::string& s : todo) {
+        for (const std::string& s : pending) {
           Finished f;
           f.case_index = case_index;
           f.strategy = s;
