@@ -128,7 +128,9 @@ void checkBetaCut(const GridTable& beta, const GridTable& alpha) {
 
 }  // namespace
 
-CapsuleAero CapsuleAero::load(const CapsuleAeroSpec& spec) {
+namespace {
+// The checks of a spec that do not need its tables.
+void checkSpec(const CapsuleAeroSpec& spec) {
   if (!(spec.reference_area_m2 > 0.0) || !std::isfinite(spec.reference_area_m2)) {
     throw InputError(spec.loc, "reference area must be positive and finite");
   }
@@ -141,7 +143,11 @@ CapsuleAero CapsuleAero::load(const CapsuleAeroSpec& spec) {
   for (const double factor : {spec.ca_factor, spec.cn_factor, spec.cm_factor, spec.cy_factor, spec.cn_beta_factor}) {
     if (!std::isfinite(factor)) throw InputError(spec.loc, "aero coefficient factors must be finite");
   }
+}
+}  // namespace
 
+CapsuleAero CapsuleAero::load(const CapsuleAeroSpec& spec) {
+  checkSpec(spec);
   CapsuleAero aero;
   aero.m_spec = spec;
   const std::vector<std::string> alpha_values = {"CA", "CN", "Cm"};
@@ -156,6 +162,17 @@ CapsuleAero CapsuleAero::load(const CapsuleAeroSpec& spec) {
   checkAxisRange(aero.m_beta, "beta_deg", -90.0, 90.0);
   checkBetaCut(aero.m_beta, aero.m_alpha);
   checkAxisRange(aero.m_damping, "alpha_total_deg", 0.0, 180.0);
+  return aero;
+}
+
+CapsuleAero CapsuleAero::withSpec(const CapsuleAeroSpec& spec) const {
+  if (spec.static_alpha_table != m_spec.static_alpha_table || spec.static_beta_table != m_spec.static_beta_table ||
+      spec.damping_table != m_spec.damping_table) {
+    return load(spec);
+  }
+  checkSpec(spec);
+  CapsuleAero aero = *this;
+  aero.m_spec = spec;
   return aero;
 }
 

@@ -74,6 +74,9 @@ class CapsuleAero {
  public:
   // Loads and checks the three tables; throws InputError naming the file and line.
   static CapsuleAero load(const CapsuleAeroSpec& spec);
+  // The same tables with another spec (a dispersed CG, factors, ...): no file is read again when the
+  // table paths are the same; otherwise load(spec).
+  CapsuleAero withSpec(const CapsuleAeroSpec& spec) const;
 
   // Coefficients with the static moments transferred to the CG.
   AeroCoefficients coefficients(double alpha_rad, double beta_rad, double mach) const;

@@ -98,6 +98,7 @@ CampaignReport runCampaign(const ScenarioSpec& nominal, const CampaignOptions& o
   const long total_rows = report.cases_in_shard * static_cast<long>(options.strategies.size());
 
   // Read-only nominal tables, loaded once; every case re-derives only what its dispersions change.
+  const Model nominal_model = buildModel(nominal);
   std::mutex io;
   std::atomic<size_t> next{0};
   long finished_rows = report.rows_resumed;
@@ -114,7 +115,7 @@ CampaignReport runCampaign(const ScenarioSpec& nominal, const CampaignOptions& o
       std::vector<DrawnValue> drawn;
       try {
         const ScenarioSpec dispersed = disperse(nominal, options.seed, static_cast<std::uint64_t>(case_index), &drawn);
-        const Model model = buildModel(dispersed);
+        const Model model = buildModel(dispersed, &nominal_model.aero);
         for (const std::string& s : pending) results.push_back(flyStrategy(model, case_index, seed, s, drawn, options, riser_labels));
       } catch (const std::exception& e) {
         // A dispersed case that cannot be built (e.g. a negative mass drawn) fails; the campaign goes on.

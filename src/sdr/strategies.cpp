@@ -12,18 +12,9 @@ namespace {
 // negative percentage.)
 bool percentKnown(const PeakTracker& t) { return t.hasPeak() && t.hasTrough() && t.peak() > t.trough(); }
 
-// Paper III.A: the RSS-rate percentage is known, decreasing and below the trigger (REQ-BASE-2..4).
-bool rssCondition(const PeakTracker& rss, double trigger_pct) {
-  return percentKnown(rss) && rss.decreasing() && rss.percent() < trigger_pct;
-}
-
 // Paper III.B: -100 % at the last minimum, +100 % at the last maximum; -200 unknown (decision.h).
 double pitchPercent(const PeakTracker& pitch) {
   return percentKnown(pitch) ? 2.0 * pitch.percent() - 100.0 : -200.0;
-}
-
-double rssRate(const NavState& nav) {
-  return std::sqrt(nav.q_radps * nav.q_radps + nav.r_radps * nav.r_radps);
 }
 
 // REQ-GEN-3: when nothing else releases, the last frame before the window closes forces it.
@@ -52,18 +43,35 @@ Decision TimeStrategy::step(const NavState& nav) {
   return d;
 }
 
-void BaselineStrategy::reset() {
-  m_rss.reset();
-  m_last_rss_radps = 0.0;
+void RssRateCondition::reset() {
+  m_tracker.reset();
+  m_last_radps = 0.0;
 }
+
+void RssRateCondition::add(const NavState& nav) {
+  m_last_radps = std::sqrt(nav.q_radps * nav.q_radps + nav.r_radps * nav.r_radps);
+  m_tracker.add(m_last_radps);
+}
+
+// Paper III.A: the RSS-rate percentage is known, decreasing and below the trigger (REQ-BASE-2..4).
+bool RssRateCondition::holds(double trigger_pct) const {
+  return percentKnown(m_tracker) && m_tracker.decreasing() && m_tracker.percent() < trigger_pct;
+}
+
+// On an invalid frame the rate reported is the last valid one (REQ-GEN-2).
+void RssRateCondition::report(Telemetry& telemetry) const {
+  telemetry.rss_rate_radps = m_last_radps;
+  telemetry.rss_pct = percentKnown(m_tracker) ? m_tracker.percent() : -1.0;
+}
+
+void BaselineStrategy::reset() { m_rss.reset(); }
 
 Decision BaselineStrategy::step(const NavState& nav) {
   Decision d;
   if (navStateValid(nav)) {
     // REQ-BASE-1: track the RSS of pitch and yaw rate, every valid frame, window open or not.
-    m_last_rss_radps = rssRate(nav);
-    m_rss.add(m_last_rss_radps);
-    d.telemetry.rss_condition = rssCondition(m_rss, m_params.trigger_pct);
+    m_rss.add(nav);
+    d.telemetry.rss_condition = m_rss.holds(m_params.trigger_pct);
     if (nav.window.open && d.telemetry.rss_condition) {
       d.release = true;
       d.reason = ReleaseReason::kRssCondition;
@@ -72,8 +80,7 @@ Decision BaselineStrategy::step(const NavState& nav) {
     // REQ-GEN-2: reported, not tracked, never a release by itself.
     d.events |= kEventInvalidInput;
   }
-  d.telemetry.rss_rate_radps = m_last_rss_radps;
-  d.telemetry.rss_pct = percentKnown(m_rss) ? m_rss.percent() : -1.0;
+  m_rss.report(d.telemetry);
   applyForcedClose(nav, m_params.period_s, d);
   return d;
 }
@@ -81,17 +88,15 @@ Decision BaselineStrategy::step(const NavState& nav) {
 void ModifiedStrategy::reset() {
   m_rss.reset();
   m_pitch.reset();
-  m_last_rss_radps = 0.0;
 }
 
 Decision ModifiedStrategy::step(const NavState& nav) {
   Decision d;
   if (navStateValid(nav)) {
     // REQ-MOD-1: the baseline's RSS tracker plus a tracker of the signed pitch rate.
-    m_last_rss_radps = rssRate(nav);
-    m_rss.add(m_last_rss_radps);
+    m_rss.add(nav);
     m_pitch.add(nav.q_radps);
-    d.telemetry.rss_condition = rssCondition(m_rss, m_params.trigger_pct);
+    d.telemetry.rss_condition = m_rss.holds(m_params.trigger_pct);
     // REQ-MOD-3: the pitch rate near its zero crossing (|pct| within the band), moving the way
     // `direction` says (README: decreasing selects the high-alpha zero-rate point).
     const double pitch_pct = pitchPercent(m_pitch);
@@ -115,8 +120,7 @@ Decision ModifiedStrategy::step(const NavState& nav) {
     // REQ-GEN-2: reported, not tracked, never a release by itself.
     d.events |= kEventInvalidInput;
   }
-  d.telemetry.rss_rate_radps = m_last_rss_radps;
-  d.telemetry.rss_pct = percentKnown(m_rss) ? m_rss.percent() : -1.0;
+  m_rss.report(d.telemetry);
   d.telemetry.pitch_pct = pitchPercent(m_pitch);
   applyForcedClose(nav, m_params.period_s, d);
   return d;

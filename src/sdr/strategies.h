@@ -13,6 +13,20 @@ class TimeStrategy final : public Strategy {
   Decision step(const NavState& nav) override;
 };
 
+// The RSS of pitch and yaw rate, sqrt(q^2 + r^2), through its peak tracker (paper III.A): the
+// condition the baseline releases on and the modified baseline shares.
+class RssRateCondition {
+ public:
+  void reset();
+  void add(const NavState& nav);                // valid frames only
+  bool holds(double trigger_pct) const;         // percentage known, decreasing, below the trigger
+  void report(Telemetry& telemetry) const;      // rss_rate_radps (the last valid) and rss_pct
+
+ private:
+  PeakTracker m_tracker;
+  double m_last_radps = 0;
+};
+
 struct BaselineParams {
   double trigger_pct = 35.0;  // release when the RSS-rate percentage is decreasing and below this (paper III.A)
   double period_s = 0.025;    // frame period of the strategy (40 Hz), for the forced release at close
@@ -28,8 +42,7 @@ class BaselineStrategy final : public Strategy {
 
  private:
   BaselineParams m_params;
-  PeakTracker m_rss;
-  double m_last_rss_radps = 0;  // telemetry on an invalid frame: the last valid RSS rate
+  RssRateCondition m_rss;
 };
 
 // Which way the pitch rate must be moving for the pitch-rate condition (src/sdr/README.md derives
@@ -54,9 +67,8 @@ class ModifiedStrategy final : public Strategy {
 
  private:
   ModifiedParams m_params;
-  PeakTracker m_rss;
+  RssRateCondition m_rss;
   PeakTracker m_pitch;
-  double m_last_rss_radps = 0;  // telemetry on an invalid frame: the last valid RSS rate
 };
 
 }  // namespace chutesim::sdr

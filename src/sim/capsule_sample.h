@@ -10,6 +10,7 @@ struct CapsuleSample {
   Vec3 position_m = Vec3::Zero();     // world ENU; z is altitude
   Vec3 velocity_mps = Vec3::Zero();   // inertial, world
   Quat attitude = Quat::Identity();   // body -> world
+  Vec3 wind_mean_mps = Vec3::Zero();      // mean wind at the capsule's altitude (without the gust), world
   Vec3 air_velocity_body = Vec3::Zero();  // velocity relative to the air (wind and gust), body axes
   Vec3 rates_body_radps = Vec3::Zero();   // p, q, r
   double alpha_rad = 0, beta_rad = 0, alpha_total_rad = 0;

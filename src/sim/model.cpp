@@ -2,8 +2,9 @@
 
 namespace chutesim {
 
-Model buildModel(const ScenarioSpec& scene) {
-  Model m{scene, CapsuleAero::load(scene.vehicle.aero), Atmosphere(scene.atmosphere),
+Model buildModel(const ScenarioSpec& scene, const CapsuleAero* tables) {
+  Model m{scene, tables ? tables->withSpec(scene.vehicle.aero) : CapsuleAero::load(scene.vehicle.aero),
+          Atmosphere(scene.atmosphere),
           WindProfile(scene.wind), {}, {}};
   m.derived = deriveQuantities(scene, m.aero);
   const VehicleSpec& v = scene.vehicle;

@@ -20,7 +20,8 @@ struct Model {
   sdr::EnergyParams energy;  // eq. 31 parameters from the same tables the truth model flies
 };
 
-// Loads the aero tables and derives the rest; throws InputError for bad tables.
-Model buildModel(const ScenarioSpec& scene);
+// Loads the aero tables and derives the rest; throws InputError for bad tables. With `tables`, the
+// capsule tables already loaded for another case are reused (a campaign reads its CSV files once).
+Model buildModel(const ScenarioSpec& scene, const CapsuleAero* tables = nullptr);
 
 }  // namespace chutesim

@@ -163,7 +163,8 @@ void Simulation::sampleCapsule() {
   const AirState air = m_model.atmosphere.at(st.position_m.z());
   s.density_kgpm3 = air.density_kgpm3;
   s.speed_of_sound_mps = air.speed_of_sound_mps;
-  const Vec3 air_velocity = st.velocity_mps - (m_model.wind.at(st.position_m.z()) + m_gust);
+  s.wind_mean_mps = m_model.wind.at(st.position_m.z());
+  const Vec3 air_velocity = st.velocity_mps - (s.wind_mean_mps + m_gust);
   s.air_velocity_body = st.orientation.conjugate() * air_velocity;
   const AirAngles angles = airAnglesFromBodyVelocity(s.air_velocity_body);
   s.alpha_rad = angles.alpha_rad;
@@ -345,7 +346,7 @@ void Simulation::runFlightSoftware() {
   truth.velocity_mps = st.velocity_mps;
   truth.attitude = st.orientation;
   truth.rates_body_radps = m_sample.rates_body_radps;
-  truth.air_motion_mps = m_model.wind.at(st.position_m.z()) + m_gust;
+  truth.air_motion_mps = m_sample.wind_mean_mps + m_gust;
   truth.density_kgpm3 = m_sample.density_kgpm3;
   sdr::NavState nav = m_navigation.navigate(truth);
   if (m_window_open_tick >= 0) {
@@ -368,11 +369,12 @@ void Simulation::applyForces() {
   m_gust = m_turbulence->step(m_h, m_sample.airspeed_mps);
   // Capsule: table aerodynamics about the CG, from the air-relative velocity (eq. 7 in full).
   {
+    // The capsule has not moved since it was sampled (a mortar's impulse changes only its
+    // velocity), so the air at its altitude is the sample's; the velocity is read afresh.
     const BodyState st = m_world->body(m_capsule);
-    const Vec3 v_air = st.velocity_mps - (m_model.wind.at(st.position_m.z()) + m_gust);
-    const AirState air = m_model.atmosphere.at(st.position_m.z());
+    const Vec3 v_air = st.velocity_mps - (m_sample.wind_mean_mps + m_gust);
     const Wrench w = m_model.aero.loads(st.orientation.conjugate() * v_air, st.omega_body(),
-                                        air.density_kgpm3, air.speed_of_sound_mps);
+                                        m_sample.density_kgpm3, m_sample.speed_of_sound_mps);
     m_world->applyForce(m_capsule, st.orientation * w.force);
     m_world->applyTorque(m_capsule, st.orientation * w.moment);
   }
@@ -457,10 +459,6 @@ bool Simulation::checkState() {
   // Every body, every step: finite state and nothing absurd (MuJoCo's mj_checkPos idea).
   for (int b = 0; b < m_world->bodyCount(); ++b) {
     const BodyState st = m_world->body(b);
-    std::string name = "capsule";
-    for (const Canopy& c : m_canopies) {
-      if (c.body == b) name = c.label;
-    }
     const char* what = nullptr;
     if (!finite(st.position_m) || !finite(st.velocity_mps) || !finite(st.omega_world_radps)) {
       what = "state is not finite";
@@ -472,6 +470,10 @@ bool Simulation::checkState() {
       what = "altitude below -10 km";
     }
     if (what) {
+      std::string name = "capsule";  // named only on a fault: this loop runs every step
+      for (const Canopy& c : m_canopies) {
+        if (c.body == b) name = c.label;
+      }
       finish(Outcome::kNumericFault, "numeric fault at t = " + formatNumber(time()) + " s: body '" + name + "': " + what);
       return false;
     }

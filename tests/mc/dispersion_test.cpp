@@ -11,6 +11,7 @@
 #include "core/input_error.h"
 #include "mc/dispersion.h"
 #include "scene/scenario_reader.h"
+#include "scene/scene_test_support.h"
 
 using namespace chutesim;
 using mc::DrawnValue;
@@ -24,16 +25,6 @@ namespace {
 ScenarioSpec sceneWith(const std::string& extra) {
   const std::string xml = "<scene>\n  <include file=\"../scene/data/base_ok.xml\"/>\n" + extra + "</scene>\n";
   return readScenarioText(xml, std::string(CHUTESIM_SOURCE_DIR) + "/tests/mc/inline.xml");
-}
-
-template <class F>
-std::optional<InputError> inputErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  return std::nullopt;
 }
 
 DispersionSpec dispersion(std::string path, Dist dist, Mode mode) {
@@ -275,7 +266,7 @@ TEST_CASE("dispersion: scene <dispersion> elements read in SI with the path's un
 
 TEST_CASE("dispersion: bad dispersions in a scene are one-line input errors at their line") {
   const auto errorOf = [](const std::string& extra) {
-    const auto e = inputErrorOf([&] { sceneWith(extra); });
+    const auto e = chutesim::test::inputErrorOf([&] { sceneWith(extra); });
     REQUIRE(e.has_value());
     const std::string what = e->what();
     CHECK(what.find('\n') == std::string::npos);
@@ -318,7 +309,7 @@ TEST_CASE("dispersion: bad dispersions in a scene are one-line input errors at t
 TEST_CASE("dispersion: a dispersed value outside its physical range fails that case, naming it") {
   const ScenarioSpec spec = sceneWith(
       "  <dispersion path=\"vehicle.mass\" distribution=\"normal\" mean=\"-20000\" sigma=\"1\"/>\n");
-  const auto e = inputErrorOf([&] { (void)mc::disperse(spec, 1, 17, nullptr); });
+  const auto e = chutesim::test::inputErrorOf([&] { (void)mc::disperse(spec, 1, 17, nullptr); });
   REQUIRE(e.has_value());
   CHECK(e->where().line == 3);
   CHECK(e->message().find("case 17: dispersion 'vehicle.mass' gives -") != std::string::npos);
@@ -328,7 +319,7 @@ TEST_CASE("dispersion: a dispersed value outside its physical range fails that c
   // Diagonal moments that no rigid body has (I1 + I2 < I3) are caught after the inertia is dispersed.
   ScenarioSpec inertia = sceneWith("");
   inertia.dispersions = {fixed("vehicle.inertia.xx", Mode::kSet, 60000.0)};
-  const auto t = inputErrorOf([&] { (void)mc::disperse(inertia, 1, 3, nullptr); });
+  const auto t = chutesim::test::inputErrorOf([&] { (void)mc::disperse(inertia, 1, 3, nullptr); });
   REQUIRE(t.has_value());
   CHECK(t->message().find("case 3: after dispersing 'vehicle.inertia.xx'") != std::string::npos);
 }
