@@ -38,31 +38,46 @@ struct Finished {
   std::string failure;       // failures.csv line, empty if none
 };
 
-Finished flyStrategy(const Model& model, long case_index, std::uint64_t seed, const std::string& strategy,
-                     const std::vector<DrawnValue>& drawn, const CampaignOptions& options,
-                     const std::vector<std::string>& riser_labels) {
-  const auto start = std::chrono::steady_clock::now();
-  Finished f;
-  f.case_index = case_index;
-  f.strategy = strategy;
-  CaseResult r;
-  if (strategy == "oracle") {
-    const OracleResult o = runOracle(model, seed, options.oracle_grid_s);
-    RunOptions run;
-    run.seed = seed;
-    run.release_offset_s = std::max(o.best_offset_s, 0.0);
-    r = Simulation(model, run).run();
-  } else {
-    Model flown = model;
-    flown.scene.release.strategy = strategy;
-    RunOptions run;
-    run.seed = seed;
-    r = Simulation(flown, run).run();
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The shared ride: the case's ride under the drogues is flown once for all its pending strategies
+// and branched at window open (sim/simulation.h), bit-identical to straight runs. The oracle tries
+// its grid from the same ride and flies its best release in full. A row's wall time is its branch's
+// plus an equal share of the ride's.
+std::vector<Finished> flyCase(const Model& model, long case_index, std::uint64_t seed,
+                              const std::vector<std::string>& pending, const std::vector<DrawnValue>& drawn,
+                              const CampaignOptions& options, const std::vector<std::string>& riser_labels) {
+  const auto ride_start = std::chrono::steady_clock::now();
+  RunOptions ride_options;
+  ride_options.seed = seed;
+  ride_options.ride = true;
+  for (const std::string& s : pending) {
+    if (s != "oracle") ride_options.ride_strategies.push_back(s);
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  f.row = casesRow(case_index, strategy, seed, drawn, r, riser_labels, wall);
-  if (r.outcome != Outcome::kCompleted) f.failure = failureRow(case_index, strategy, seed, r.diagnostic);
-  return f;
+  Simulation ride(model, ride_options);
+  ride.runToBranch();
+  const double ride_share = secondsSince(ride_start) / static_cast<double>(pending.size());
+
+  std::vector<Finished> out;
+  for (const std::string& strategy : pending) {
+    const auto start = std::chrono::steady_clock::now();
+    CaseResult r;
+    if (strategy == "oracle") {
+      const OracleResult o = runOracle(ride, model.scene.sequence.window.length_s, options.oracle_grid_s);
+      r = ride.branchScheduled(std::max(o.best_offset_s, 0.0)).run();
+    } else {
+      r = ride.branch(strategy).run();
+    }
+    Finished f;
+    f.case_index = case_index;
+    f.strategy = strategy;
+    f.row = casesRow(case_index, strategy, seed, drawn, r, riser_labels, ride_share + secondsSince(start));
+    if (r.outcome != Outcome::kCompleted) f.failure = failureRow(case_index, strategy, seed, r.diagnostic);
+    out.push_back(std::move(f));
+  }
+  return out;
 }
 
 }  // namespace
@@ -116,7 +131,7 @@ CampaignReport runCampaign(const ScenarioSpec& nominal, const CampaignOptions& o
       try {
         const ScenarioSpec dispersed = disperse(nominal, options.seed, static_cast<std::uint64_t>(case_index), &drawn);
         const Model model = buildModel(dispersed, &nominal_model.aero);
-        for (const std::string& s : pending) results.push_back(flyStrategy(model, case_index, seed, s, drawn, options, riser_labels));
+        results = flyCase(model, case_index, seed, pending, drawn, options, riser_labels);
       } catch (const std::exception& e) {
         // A dispersed case that cannot be built (e.g. a negative mass drawn) fails; the campaign goes on.
         for (const std::string& s : pending) {

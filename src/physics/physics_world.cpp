@@ -53,6 +53,10 @@ struct PhysicsWorld::Impl {
   struct Body {
     std::unique_ptr<btRigidBody> rigid;
     PrincipalAxes axes;
+    // The mass properties exactly as last given to Bullet, which keeps only their inverses: a copy
+    // rebuilt from these gets the same inverses bit for bit (1/(1/m) need not be m).
+    double mass_kg = 0;
+    btVector3 moments{0, 0, 0};
   };
   std::vector<Body> bodies;
   struct Riser {
@@ -76,6 +80,57 @@ PhysicsWorld::PhysicsWorld(double gravity_mps2) : m_impl(std::make_unique<Impl>(
   m_impl->world.getSolverInfo().m_numIterations = 1;
 }
 
+// Rebuilt body by body in handle order from the mass properties as given and the exact transforms
+// and velocities; the risers are added in the order of the original world's constraint array
+// (removals reorder it, and the solver and the island union-find follow that order), so the copy's
+// steps repeat the original's arithmetic. Between steps Bullet keeps no other state that a step
+// reads: forces are cleared by each step, joint rows are not warm-started, and the solver's order
+// is not randomised.
+PhysicsWorld::PhysicsWorld(const PhysicsWorld& other) : PhysicsWorld(other.m_impl->gravity) {
+  for (const Impl::Body& from : other.m_impl->bodies) {
+    const btRigidBody& src = *from.rigid;
+    Impl::Body body;
+    body.axes = from.axes;
+    body.mass_kg = from.mass_kg;
+    body.moments = from.moments;
+    btRigidBody::btRigidBodyConstructionInfo info(from.mass_kg, nullptr, &m_impl->shape, from.moments);
+    info.m_startWorldTransform = src.getWorldTransform();
+    info.m_linearDamping = 0;
+    info.m_angularDamping = 0;
+    info.m_friction = 0;
+    body.rigid = std::make_unique<btRigidBody>(info);
+    btRigidBody& rb = *body.rigid;
+    rb.setLinearVelocity(src.getLinearVelocity());
+    rb.setAngularVelocity(src.getAngularVelocity());
+    rb.setFlags(src.getFlags());
+    rb.setActivationState(DISABLE_DEACTIVATION);
+    m_impl->world.addRigidBody(&rb, 0, 0);
+    rb.setGravity(btVector3(0, 0, 0));
+    m_impl->bodies.push_back(std::move(body));
+  }
+  const auto bodyHandle = [&other](const btRigidBody& rb) {
+    for (size_t i = 0; i < other.m_impl->bodies.size(); ++i) {
+      if (other.m_impl->bodies[i].rigid.get() == &rb) return i;
+    }
+    throw std::logic_error("riser on a body outside its world");
+  };
+  for (const Impl::Riser& from : other.m_impl->risers) {
+    Impl::Riser riser;
+    const RiserConstraint& c = *from.constraint;
+    riser.constraint = std::make_unique<RiserConstraint>(c, *m_impl->bodies[bodyHandle(c.getRigidBodyA())].rigid,
+                                                         *m_impl->bodies[bodyHandle(c.getRigidBodyB())].rigid);
+    riser.active = from.active;
+    m_impl->risers.push_back(std::move(riser));
+  }
+  const btDiscreteDynamicsWorld& world = other.m_impl->world;
+  for (int i = 0; i < world.getNumConstraints(); ++i) {
+    const btTypedConstraint* c = world.getConstraint(i);
+    for (size_t r = 0; r < other.m_impl->risers.size(); ++r) {
+      if (other.m_impl->risers[r].constraint.get() == c) m_impl->world.addConstraint(m_impl->risers[r].constraint.get(), true);
+    }
+  }
+}
+
 PhysicsWorld::~PhysicsWorld() {
   for (auto& r : m_impl->risers) {
     if (r.active) m_impl->world.removeConstraint(r.constraint.get());
@@ -93,6 +148,8 @@ int PhysicsWorld::addBody(const BodyDesc& desc) {
   info.m_linearDamping = 0;
   info.m_angularDamping = 0;
   info.m_friction = 0;
+  body.mass_kg = desc.mass_kg;
+  body.moments = toBt(body.axes.moments);
   body.rigid = std::make_unique<btRigidBody>(info);
   btRigidBody& rb = *body.rigid;
   rb.setLinearVelocity(toBt(desc.velocity_mps));
@@ -112,7 +169,9 @@ void PhysicsWorld::setMass(int handle, double mass_kg, const Mat3& inertia_kgm2)
   // Only the principal moments change; the principal axes stay those the body was built with.
   const Mat3 r = body.axes.rotation.toRotationMatrix();
   const Vec3 moments = (r.transpose() * inertia_kgm2 * r).diagonal();
-  body.rigid->setMassProps(mass_kg, toBt(moments));
+  body.mass_kg = mass_kg;
+  body.moments = toBt(moments);
+  body.rigid->setMassProps(mass_kg, body.moments);
   body.rigid->updateInertiaTensor();
 }
 

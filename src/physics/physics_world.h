@@ -12,7 +12,9 @@ class PhysicsWorld {
  public:
   explicit PhysicsWorld(double gravity_mps2);
   ~PhysicsWorld();
-  PhysicsWorld(const PhysicsWorld&) = delete;
+  // A copy in the same state, body for body and riser for riser under the same handles, that steps
+  // on bit-identically to the original (the shared ride of a campaign branches a case this way).
+  PhysicsWorld(const PhysicsWorld& other);
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
 
   // Adds a body; returns its handle (creation order fixes simulation order: determinism contract).

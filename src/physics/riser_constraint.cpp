@@ -28,6 +28,21 @@ RiserConstraint::RiserConstraint(btRigidBody& a, const btVector3& pivot_a, btRig
       m_pivot_b(pivot_b),
       m_params(params) {}
 
+RiserConstraint::RiserConstraint(const RiserConstraint& other, btRigidBody& a, btRigidBody& b)
+    : btTypedConstraint(D6_CONSTRAINT_TYPE, a, b),
+      m_pivot_a(other.m_pivot_a),
+      m_pivot_b(other.m_pivot_b),
+      m_params(other.m_params),
+      m_axis(other.m_axis),
+      m_ra(other.m_ra),
+      m_rb(other.m_rb),
+      m_length(other.m_length),
+      m_tension(other.m_tension),
+      m_impulse(other.m_impulse),
+      m_twist(other.m_twist),
+      m_twist_torque(other.m_twist_torque),
+      m_twist_impulse(other.m_twist_impulse) {}
+
 void RiserConstraint::prepare(btScalar h) {
   const btRigidBody& a = getRigidBodyA();
   const btRigidBody& b = getRigidBodyB();

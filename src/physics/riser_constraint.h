@@ -24,6 +24,8 @@ class RiserConstraint : public btTypedConstraint {
  public:
   RiserConstraint(btRigidBody& a, const btVector3& pivot_a, btRigidBody& b, const btVector3& pivot_b,
                   const RiserParams& params);
+  // The same riser, in the same state, between the copies `a` and `b` of its bodies (a world copy).
+  RiserConstraint(const RiserConstraint& other, btRigidBody& a, btRigidBody& b);
 
   // Computes this step's tension from the bodies' current state and the forces applied so far.
   void prepare(btScalar h);

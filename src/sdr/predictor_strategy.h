@@ -44,6 +44,7 @@ class PredictorStrategy final : public Strategy {
   const char* name() const override { return "predictor"; }
   void reset() override {}
   Decision step(const NavState& nav) override;
+  std::unique_ptr<Strategy> clone() const override { return std::make_unique<PredictorStrategy>(*this); }
   const PredictorParams& params() const { return m_params; }
 
  private:

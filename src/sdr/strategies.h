@@ -11,6 +11,7 @@ class TimeStrategy final : public Strategy {
   const char* name() const override { return "time"; }
   void reset() override {}
   Decision step(const NavState& nav) override;
+  std::unique_ptr<Strategy> clone() const override { return std::make_unique<TimeStrategy>(*this); }
 };
 
 // The RSS of pitch and yaw rate, sqrt(q^2 + r^2), through its peak tracker (paper III.A): the
@@ -39,6 +40,7 @@ class BaselineStrategy final : public Strategy {
   const char* name() const override { return "baseline"; }
   void reset() override;
   Decision step(const NavState& nav) override;
+  std::unique_ptr<Strategy> clone() const override { return std::make_unique<BaselineStrategy>(*this); }
 
  private:
   BaselineParams m_params;
@@ -64,6 +66,7 @@ class ModifiedStrategy final : public Strategy {
   const char* name() const override { return "modified"; }
   void reset() override;
   Decision step(const NavState& nav) override;
+  std::unique_ptr<Strategy> clone() const override { return std::make_unique<ModifiedStrategy>(*this); }
 
  private:
   ModifiedParams m_params;

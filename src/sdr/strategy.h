@@ -6,6 +6,8 @@
 // The executive calls step() once per frame of the strategy's rate from drogue line stretch on
 // (so that trackers have history when the window opens) until the strategy commands release; a
 // release is honoured only while the window is open.
+#include <memory>
+
 #include "sdr/decision.h"
 #include "sdr/nav_state.h"
 
@@ -18,6 +20,9 @@ class Strategy {
   // Forget everything: a new case starts.
   virtual void reset() = 0;
   virtual Decision step(const NavState& nav) = 0;
+  // A copy of the strategy in its present state: a checkpoint for analysis (the shared ride of a
+  // campaign branches every strategy at window open). It allocates, so it is never called in a frame.
+  virtual std::unique_ptr<Strategy> clone() const = 0;
 };
 
 // True when every input is finite and inside the physical ranges the strategies assume

@@ -55,17 +55,17 @@ sdr::PredictorParams predictorParams(const Model& model) {
   return p;
 }
 
-std::unique_ptr<sdr::Strategy> makeStrategy(const Model& model) {
+std::unique_ptr<sdr::Strategy> makeStrategy(const Model& model, const std::string& name) {
   const ReleaseSpec& r = model.scene.release;
   const double period = 1.0 / r.rate_hz;
-  if (r.strategy == "time") return std::make_unique<sdr::TimeStrategy>();
-  if (r.strategy == "baseline") {
+  if (name == "time") return std::make_unique<sdr::TimeStrategy>();
+  if (name == "baseline") {
     sdr::BaselineParams p;
     p.trigger_pct = r.trigger_pct;
     p.period_s = period;
     return std::make_unique<sdr::BaselineStrategy>(p);
   }
-  if (r.strategy == "modified") {
+  if (name == "modified") {
     sdr::ModifiedParams p;
     p.trigger_pct = r.trigger_pct;
     p.pitch_band_pct = r.pitch_band_pct;
@@ -74,7 +74,7 @@ std::unique_ptr<sdr::Strategy> makeStrategy(const Model& model) {
     p.period_s = period;
     return std::make_unique<sdr::ModifiedStrategy>(p);
   }
-  if (r.strategy == "predictor") return std::make_unique<sdr::PredictorStrategy>(predictorParams(model));
+  if (name == "predictor") return std::make_unique<sdr::PredictorStrategy>(predictorParams(model));
   return nullptr;  // oracle
 }
 

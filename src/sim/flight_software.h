@@ -2,6 +2,7 @@
 // The flight software the executive flies: the release strategy the scene names, built from the
 // same model the truth flies (so the predictor's vehicle parameters come from the truth tables).
 #include <memory>
+#include <string>
 
 #include "nav/navigation.h"
 #include "sdr/predictor_strategy.h"
@@ -16,9 +17,9 @@ namespace chutesim {
 // drogues that fly) and their summed full-open drag area; trims and slopes from the same tables.
 sdr::PredictorParams predictorParams(const Model& model);
 
-// The strategy of the scene (time, baseline, modified, predictor); nullptr for the oracle, which
-// the executive drives by a release time instead.
-std::unique_ptr<sdr::Strategy> makeStrategy(const Model& model);
+// A strategy (time, baseline, modified, predictor) with the scene's release parameters; nullptr for
+// the oracle, which the executive drives by a release time instead.
+std::unique_ptr<sdr::Strategy> makeStrategy(const Model& model, const std::string& name);
 
 NavigationConfig navigationConfig(const ScenarioSpec& scene);
 

@@ -8,19 +8,26 @@ namespace chutesim {
 
 OracleResult runOracle(const Model& model, std::uint64_t seed, double grid_s,
                        const std::function<void(int, int)>& progress) {
+  RunOptions options;
+  options.seed = seed;
+  options.ride = true;
+  Simulation ride(model, options);
+  ride.runToBranch();
+  return runOracle(ride, model.scene.sequence.window.length_s, grid_s, progress);
+}
+
+OracleResult runOracle(const Simulation& ride, double length, double grid_s,
+                       const std::function<void(int, int)>& progress) {
   OracleResult out;
-  const double length = model.scene.sequence.window.length_s;
   // Offsets strictly inside the window: at the close itself the release is forced anyway.
   const int n = static_cast<int>(std::floor(length / grid_s - 1e-9)) + 1;
   out.trials.reserve(static_cast<size_t>(n));
   for (int k = 0; k < n; ++k) {
-    RunOptions options;
-    options.seed = seed;
     // Whole nanoseconds, so that 0.6 s prints as 0.6 (the tick arithmetic rounds it anyway).
-    options.release_offset_s = std::round(k * grid_s * 1e9) / 1e9;
-    const CaseResult r = Simulation(model, options).run();
+    const double offset = std::round(k * grid_s * 1e9) / 1e9;
+    const CaseResult r = ride.branchScheduled(offset, /*end_at_main_inflation=*/true).run();
     OracleTrial t;
-    t.offset_s = options.release_offset_s;
+    t.offset_s = offset;
     t.release_command_time_s = r.release_command_time_s;
     t.min_alpha_total_deg = r.min_alpha_total_deg;
     t.apex_forward = r.apex_forward;

@@ -11,6 +11,8 @@
 
 namespace chutesim {
 
+class Simulation;
+
 struct OracleTrial {
   double offset_s = 0;            // release command after window open
   double release_command_time_s = 0;
@@ -26,9 +28,14 @@ struct OracleResult {
   double best_min_alpha_total_deg = 0;
 };
 
-// Tries offsets 0, grid, 2 grid, ... up to the window length. `progress` (optional) is told the
-// number of trials done and the total.
+// Tries offsets 0, grid, 2 grid, ... up to the window length, each a branch of one shared ride
+// flown to main first-stage inflation, where its minimum total AoA is final. A trial's outcome is
+// therefore that of the flight to main inflation. `progress` (optional) is told the number of trials
+// done and the total.
 OracleResult runOracle(const Model& model, std::uint64_t seed, double grid_s,
+                       const std::function<void(int, int)>& progress = {});
+// The same from a ride already at its branch point (a campaign's, shared with the strategies).
+OracleResult runOracle(const Simulation& ride, double window_length_s, double grid_s,
                        const std::function<void(int, int)>& progress = {});
 
 }  // namespace chutesim

@@ -72,11 +72,28 @@ Simulation::Simulation(const Model& model, const RunOptions& options)
   m_h = scene.integration.step_s;
   const double per_second = std::round(1.0 / m_h);
   if (std::abs(per_second * m_h - 1.0) < 1e-12) m_ticks_per_second = static_cast<long long>(per_second);
-  m_world = std::make_unique<PhysicsWorld>(scene.gravity_mps2);
-  m_turbulence = std::make_unique<DrydenTurbulence>(scene.turbulence, componentSeed(options.seed, kTurbulenceTag));
+  m_world = DeepPtr(std::make_unique<PhysicsWorld>(scene.gravity_mps2));
+  m_turbulence = DeepPtr(std::make_unique<DrydenTurbulence>(scene.turbulence, componentSeed(options.seed, kTurbulenceTag)));
   m_result.seed = options.seed;
-  m_result.strategy = options.release_offset_s >= 0 ? "scheduled" : scene.release.strategy;
-  if (options.release_offset_s < 0) m_strategy = makeStrategy(model);
+  if (options.ride) {
+    if (options.sink) throw std::invalid_argument("a shared ride records no time series");
+    m_result.strategy = "ride";
+    for (const std::string& name : options.ride_strategies) {
+      FlightSoftwareSlot slot;
+      slot.name = name;
+      slot.strategy = DeepPtr(makeStrategy(model, name));
+      if (!slot.strategy) throw std::invalid_argument("no flight-software strategy '" + name + "' to ride");
+      m_slots.push_back(std::move(slot));
+    }
+  } else if (options.release_offset_s >= 0) {
+    m_result.strategy = "scheduled";
+  } else {
+    m_result.strategy = scene.release.strategy;
+    FlightSoftwareSlot slot;
+    slot.name = scene.release.strategy;
+    slot.strategy = DeepPtr(makeStrategy(model, scene.release.strategy));
+    if (slot.strategy) m_slots.push_back(std::move(slot));
+  }
   m_sdr_ticks = std::max<long long>(1, ticksFor(1.0 / scene.release.rate_hz, m_h));
 
   // The capsule: inertial velocity from flight-path angle and heading, attitude from the air angles.
@@ -112,6 +129,56 @@ Simulation::Simulation(const Model& model, const RunOptions& options)
 }
 
 Simulation::~Simulation() = default;
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation::Simulation(const Simulation&) = default;
+
+void Simulation::requireBranchPoint() const {
+  if (!m_options.ride || !(m_at_branch || m_finished)) throw std::logic_error("branch() needs a ride at its branch point");
+}
+
+Simulation Simulation::branch(const std::string& strategy) const {
+  requireBranchPoint();
+  Simulation b(*this);
+  b.m_slots.clear();
+  for (const FlightSoftwareSlot& slot : m_slots) {
+    if (slot.name == strategy) b.m_slots.push_back(slot);
+  }
+  if (b.m_slots.empty()) throw std::invalid_argument("strategy '" + strategy + "' did not ride");
+  b.m_result.strategy = strategy;
+  b.adoptFlightSoftware();
+  return b;
+}
+
+Simulation Simulation::branchScheduled(double release_offset_s, bool end_at_main_inflation) const {
+  requireBranchPoint();
+  Simulation b(*this);
+  b.m_slots.clear();
+  b.m_last_nav = sdr::NavState{};
+  b.m_options.release_offset_s = release_offset_s;
+  b.m_options.end_at_main_inflation = end_at_main_inflation;
+  b.m_result.strategy = "scheduled";
+  b.adoptFlightSoftware();
+  return b;
+}
+
+// A branch becomes a straight run: its strategy's held event goes to its place in the log, and a
+// case that ended before its branch point reports its own strategy's counts.
+void Simulation::adoptFlightSoftware() {
+  m_options.ride = false;
+  m_at_branch = false;
+  for (FlightSoftwareSlot& slot : m_slots) {
+    if (slot.held_event_index >= 0) {
+      m_result.events.insert(m_result.events.begin() + slot.held_event_index, slot.held_event);
+      slot.held_event_index = -1;
+    }
+  }
+  if (m_finished) countFrames();
+}
+
+void Simulation::countFrames() {
+  m_result.sdr_frames = m_slots.empty() ? 0 : m_slots.front().frames;
+  m_result.sdr_invalid_frames = m_slots.empty() ? 0 : m_slots.front().invalid_frames;
+}
 
 void Simulation::buildCanopies() {
   const ScenarioSpec& scene = m_model.scene;
@@ -309,13 +376,21 @@ void Simulation::runSequence() {
 // window (below its altitude, no earlier than its time after mortar fire), closes it, and asks the
 // strategy, through navigation, whether to release. An imposed release time (the oracle) replaces
 // the strategy and acts at physics-tick resolution.
+// The window's opening rule on a flight-software tick: below its altitude, no earlier than its time
+// after mortar fire. The window opens on the first such frame once the flight software runs; a ride
+// branches at the first such tick, which is never later.
+bool Simulation::windowOpeningDue() const {
+  const WindowSpec& window = m_model.scene.sequence.window;
+  return m_tick % m_sdr_ticks == 0 && m_result.window_open_time_s < 0 && m_drogue_mortar_time_s >= 0 &&
+         m_sample.altitude() < window.open_altitude_m && time() - m_drogue_mortar_time_s >= window.open_min_time_s;
+}
+
 void Simulation::runFlightSoftware() {
   const WindowSpec& window = m_model.scene.sequence.window;
   const bool frame = m_sdr_running && m_tick % m_sdr_ticks == 0;
   const bool imposed = m_options.release_offset_s >= 0;
   if (frame) {
-    if (m_result.window_open_time_s < 0 && m_drogue_mortar_time_s >= 0 &&
-        m_sample.altitude() < window.open_altitude_m && time() - m_drogue_mortar_time_s >= window.open_min_time_s) {
+    if (windowOpeningDue()) {
       m_result.window_open_time_s = time();
       m_result.window_open_altitude_m = m_sample.altitude();
       m_window_open_tick = m_tick;
@@ -336,7 +411,7 @@ void Simulation::runFlightSoftware() {
     }
     return;
   }
-  if (!frame || !m_strategy) return;
+  if (!frame || m_slots.empty()) return;
 
   // Navigation: the truth seen as the flight software sees it.
   const BodyState st = m_world->body(m_capsule);
@@ -354,14 +429,23 @@ void Simulation::runFlightSoftware() {
     nav.window.time_since_open_s = static_cast<double>(m_tick - m_window_open_tick) * m_h;
     nav.window.time_to_close_s = static_cast<double>(m_window_close_tick - m_tick) * m_h;
   }
-  const sdr::Decision d = m_strategy->step(nav);
-  m_last_decision = d;
   m_last_nav = nav;
-  ++m_result.sdr_frames;
-  if (d.events & sdr::kEventInvalidInput) {
-    if (m_result.sdr_invalid_frames++ == 0) addEvent("sdr_invalid_input", "", "navigated state out of range; frame ignored");
+  for (FlightSoftwareSlot& slot : m_slots) {
+    const sdr::Decision d = slot.strategy->step(nav);
+    slot.last_decision = d;
+    ++slot.frames;
+    if ((d.events & sdr::kEventInvalidInput) && slot.invalid_frames++ == 0) {
+      const Event e{time(), "sdr_invalid_input", "", m_sample.altitude(), "navigated state out of range; frame ignored"};
+      if (m_options.ride) {
+        slot.held_event_index = static_cast<long long>(m_result.events.size());
+        slot.held_event = e;
+      } else {
+        m_result.events.push_back(e);
+      }
+    }
+    // A ride stops before its window opens, so only a straight run (one slot) gets here with it open.
+    if (d.release && nav.window.open) commandRelease(d.reason);
   }
-  if (d.release && nav.window.open) commandRelease(d.reason);
 }
 
 void Simulation::applyForces() {
@@ -437,6 +521,7 @@ void Simulation::updateMetrics() {
 void Simulation::record() {
   if (!m_options.sink) return;
   const CapsuleSample& s = m_sample;
+  const sdr::Telemetry telemetry = m_slots.empty() ? sdr::Telemetry{} : m_slots.front().last_decision.telemetry;
   m_row.clear();
   const Vec3 rates = s.rates_body_radps * kRadToDeg;
   m_row.insert(m_row.end(), {s.t_s, s.altitude(), s.position_m.x(), s.position_m.y(), s.velocity_mps.x(),
@@ -444,9 +529,8 @@ void Simulation::record() {
                              s.alpha_rad * kRadToDeg, s.beta_rad * kRadToDeg, s.alpha_total_rad * kRadToDeg,
                              rates.x(), rates.y(), rates.z(), s.attitude.w(), s.attitude.x(), s.attitude.y(),
                              s.attitude.z(), s.energy_J, m_last_nav.alpha_rad * kRadToDeg,
-                             m_last_nav.beta_rad * kRadToDeg, m_last_nav.qbar_Pa, m_last_decision.telemetry.rss_pct,
-                             m_last_decision.telemetry.pitch_pct, m_last_decision.telemetry.t_go_s,
-                             m_last_decision.telemetry.energy_now_J, m_last_decision.telemetry.energy_min_J});
+                             m_last_nav.beta_rad * kRadToDeg, m_last_nav.qbar_Pa, telemetry.rss_pct,
+                             telemetry.pitch_pct, telemetry.t_go_s, telemetry.energy_now_J, telemetry.energy_min_J});
   for (const Canopy& c : m_canopies) {
     const bool on = c.riser >= 0 && m_world->riserActive(c.riser);
     m_row.push_back(on ? m_world->riser(c.riser).tension_N : 0.0);
@@ -487,6 +571,7 @@ void Simulation::finish(Outcome outcome, const std::string& diagnostic) {
   m_result.diagnostic = diagnostic;
   m_result.steps = m_tick;
   m_result.end_time_s = time();
+  countFrames();
   if (m_result.release_time_s >= 0 && !m_result.main_inflation_reached) {
     m_result.free_flight_s = time() - m_result.release_time_s;
   }
@@ -497,9 +582,17 @@ void Simulation::finish(Outcome outcome, const std::string& diagnostic) {
 }
 
 void Simulation::step() {
-  if (m_finished) return;
+  if (m_finished || m_at_branch) return;
+  if (m_options.ride && windowOpeningDue()) {
+    m_at_branch = true;
+    return;
+  }
   if (m_tick % m_model.scene.integration.record_every == 0) record();
   runSequence();
+  if (m_options.end_at_main_inflation && m_result.main_inflation_reached) {
+    finish(Outcome::kCompleted, "");
+    return;
+  }
   if (m_end_tick >= 0 && m_tick >= m_end_tick) {
     finish(Outcome::kCompleted, "");
     return;
@@ -517,7 +610,13 @@ void Simulation::step() {
   if (m_sample.altitude() <= 0.0) finish(Outcome::kCompleted, "reached the sea surface");
 }
 
+void Simulation::runToBranch() {
+  if (!m_options.ride) throw std::logic_error("runToBranch() is for a ride");
+  while (!m_finished && !m_at_branch) step();
+}
+
 CaseResult Simulation::run() {
+  if (m_options.ride) throw std::logic_error("a ride is branched, not run");
   const auto start = std::chrono::steady_clock::now();
   while (!m_finished) step();
   m_result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -3,8 +3,10 @@
 //   sample truth -> sequence and release logic -> forces -> physics step -> metrics, record, checks
 // and a case record at the end.
 #include <cstdint>
-#include <memory>
+#include <string>
 #include <vector>
+
+#include "core/deep_ptr.h"
 
 #include "nav/navigation.h"
 #include "sdr/decision.h"
@@ -27,15 +29,35 @@ struct RunOptions {
   // Analysis (the oracle): command the release this long after the window opens, at physics-tick
   // resolution, instead of asking the flight software. Negative: fly the scene's strategy.
   double release_offset_s = -1.0;
+  // The shared ride (mc): fly the ride under the drogues once for several strategies, every one of
+  // them stepped on the same navigated frames, and stop at the branch point: the start of the first
+  // flight-software tick at which the window's opening rule holds. Before it no decision can act
+  // (a release is honoured only in the window), so branch() continues each strategy, or an imposed
+  // release, exactly as its straight run would. The scene's own strategy is not flown; no sink.
+  bool ride = false;
+  std::vector<std::string> ride_strategies;
+  // Analysis (oracle trials): end the run at main first-stage inflation, where the minimum total
+  // angle of attack of eq. 32 is final; what comes after is not flown.
+  bool end_at_main_inflation = false;
 };
 
 class Simulation {
  public:
   Simulation(const Model& model, const RunOptions& options);
+  Simulation(Simulation&&) noexcept;
   ~Simulation();
 
-  // Runs to the end (release + run_after_release), a numerical fault or max_time.
+  // Runs to the end (release + run_after_release), a numerical fault or max_time. Not for a ride.
   CaseResult run();
+
+  // The shared ride: steps to the branch point, or to the end when the case ends before it.
+  void runToBranch();
+  bool atBranch() const { return m_at_branch; }
+  // A copy of the ride at its branch point (or end) that flies on bit-identically to the straight
+  // run of one of the ride's strategies, or of a release imposed `release_offset_s` after window open.
+  Simulation branch(const std::string& strategy) const;
+  // `end_at_main_inflation` as in RunOptions.
+  Simulation branchScheduled(double release_offset_s, bool end_at_main_inflation = false) const;
 
   // Stepping interface for tests and tools.
   void step();
@@ -52,6 +74,24 @@ class Simulation {
   Vec3 canopyPosition(const std::string& label) const;
 
  private:
+  // One strategy of the flight software and what the executive keeps of it. In a ride each one
+  // keeps its own counts, and its first invalid-input event is held back with its place in the log
+  // until a branch adopts it.
+  struct FlightSoftwareSlot {
+    std::string name;
+    DeepPtr<sdr::Strategy> strategy;
+    sdr::Decision last_decision;  // held between frames for the recorder
+    long long frames = 0;
+    long long invalid_frames = 0;
+    long long held_event_index = -1;
+    Event held_event;
+  };
+
+  Simulation(const Simulation&);  // for branches only
+  void requireBranchPoint() const;
+  void adoptFlightSoftware();
+  void countFrames();
+  bool windowOpeningDue() const;
   void buildCanopies();
   void sampleCapsule();
   void runSequence();
@@ -69,13 +109,13 @@ class Simulation {
 
   const Model& m_model;
   RunOptions m_options;
-  std::unique_ptr<PhysicsWorld> m_world;
-  std::unique_ptr<DrydenTurbulence> m_turbulence;
-  std::unique_ptr<sdr::Strategy> m_strategy;  // nullptr when the release time is imposed (oracle)
+  DeepPtr<PhysicsWorld> m_world;
+  DeepPtr<DrydenTurbulence> m_turbulence;
+  std::vector<FlightSoftwareSlot> m_slots;  // one strategy; none when the release is imposed; a ride's several
+  bool m_at_branch = false;
   Navigation m_navigation;
   long long m_sdr_ticks = 10;       // flight-software period in ticks
   bool m_sdr_running = false;       // from the first drogue line stretch
-  sdr::Decision m_last_decision;    // held between frames for the recorder
   sdr::NavState m_last_nav;
   std::vector<Canopy> m_canopies;
   int m_capsule = -1;

@@ -46,4 +46,14 @@ TEST_CASE("oracle: tries the window on its grid and keeps the best minimum total
   for (size_t i = 1; i < o.trials.size(); ++i) {
     CHECK(o.trials[i].release_command_time_s - o.trials[i - 1].release_command_time_s == doctest::Approx(0.5).epsilon(1e-9));
   }
+  // A trial is a branch of the shared ride flown to main inflation: its minimum total AoA is the
+  // straight full run's, bit for bit.
+  for (const size_t k : {size_t{0}, size_t{3}, size_t{9}}) {
+    RunOptions imposed;
+    imposed.seed = 1;
+    imposed.release_offset_s = o.trials[k].offset_s;
+    const CaseResult full = Simulation(model, imposed).run();
+    CHECK(full.min_alpha_total_deg == o.trials[k].min_alpha_total_deg);
+    CHECK(full.release_command_time_s == o.trials[k].release_command_time_s);
+  }
 }
