@@ -81,7 +81,7 @@ std::vector<ElementRule> buildRules() {
                     {"failure", C::kList},
                     {"integration", C::kOptional},
                     {"gravity", C::kOptional},
-                    {"dispersion", C::kList}}});
+                    {"dispersion", C::kByPath}}});
   rules.push_back({"include",
                    "Reads another scene file as the BASE of this one; this file OVERRIDES it (see the merge "
                    "rule). Must come before every other element. Later includes override earlier ones.",
@@ -279,8 +279,9 @@ std::vector<ElementRule> buildRules() {
   // The draw's parameters take the dimension of the path (dimensionless in scale mode), which the
   // table cannot know, so they are text here and parsed as quantities by the builder.
   rules.push_back({"dispersion",
-                   "A Monte Carlo dispersion of one input, drawn per case (see the Dispersions section). LIST, at most "
-                   "256, applied in order; each path at most once.",
+                   "A Monte Carlo dispersion of one input, drawn per case (see the Dispersions section). At most 256, "
+                   "applied in order; each path at most once. An override's dispersion of a path replaces the base's "
+                   "whole; the others are kept.",
                    {text("path", "What to disperse, e.g. vehicle.mass, parachute.drogue.stage.2.drag_area.").req(),
                     choice("distribution", {"normal", "truncated_normal", "uniform", "choice"}, "Distribution of the draw.")
                         .req(),

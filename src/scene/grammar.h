@@ -57,6 +57,7 @@ enum class ChildCount {
   kListRequired,  // a LIST with at least one entry
   kNamed,         // any number, each with a unique name; merged by name
   kNamedRequired, // same, at least one
+  kByPath,        // any number, each path once; an override's element replaces the base's of its path
 };
 
 struct ChildRule {

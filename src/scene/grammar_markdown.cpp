@@ -16,6 +16,7 @@ std::string countText(ChildCount c) {
     case ChildCount::kListRequired: return "LIST, at least one";
     case ChildCount::kNamed: return "any number, unique names";
     case ChildCount::kNamedRequired: return "at least one, unique names";
+    case ChildCount::kByPath: return "any number, each path once; merged by path";
   }
   return "";
 }
@@ -28,6 +29,7 @@ std::string countMark(ChildCount c) {
     case ChildCount::kListRequired: return "+  (list)";
     case ChildCount::kNamed: return "*  (by name)";
     case ChildCount::kNamedRequired: return "+  (by name)";
+    case ChildCount::kByPath: return "*  (by path)";
   }
   return "";
 }
@@ -95,7 +97,8 @@ std::string scenarioGrammarMarkdown() {
   std::ostringstream out;
   out << "### Element tree\n\n"
       << "`?` optional, `*` any number, `+` at least one; (list) elements are replaced wholesale by an "
-         "override, (by name) elements merge by their name attribute.\n\n```\n";
+         "override, (by name) elements merge by their name attribute, (by path) elements are replaced by "
+         "the override's element of the same path.\n\n```\n";
   tree(out, sceneRule(), 0, "");
   out << "```\n\n"
       << "### Values\n\n"

@@ -26,14 +26,20 @@ bool isListChild(const std::string& parent_tag, const std::string& child_tag) {
   return c != nullptr && isListCount(c->count);
 }
 
-// Merge key of a child: its tag, plus its name for named elements.
+bool isByPathChild(const std::string& parent_tag, const std::string& child_tag) {
+  const ChildRule* c = childRuleOf(parent_tag, child_tag);
+  return c != nullptr && c->count == ChildCount::kByPath;
+}
+
+// Merge key of a child: its tag, plus its name for named elements or its path for by-path ones.
 std::string keyOf(const std::string& parent_tag, const XmlNode& child) {
   const ChildRule* c = childRuleOf(parent_tag, child.tag);
-  if (c != nullptr && isNamedCount(c->count)) {
-    const XmlAttribute* name = child.find("name");
-    return child.tag + "\n" + (name != nullptr ? name->value : std::string());
-  }
-  return child.tag;
+  const char* key_attribute = nullptr;
+  if (c != nullptr && isNamedCount(c->count)) key_attribute = "name";
+  if (c != nullptr && c->count == ChildCount::kByPath) key_attribute = "path";
+  if (key_attribute == nullptr) return child.tag;
+  const XmlAttribute* key = child.find(key_attribute);
+  return child.tag + "\n" + (key != nullptr ? key->value : std::string());
 }
 
 // Within one file, a non-list element may appear once per key (two <mass>, two parachutes of the
@@ -50,6 +56,11 @@ void checkDuplicates(const XmlNode& node) {
           const XmlAttribute* name = child.find("name");
           throw InputError(child.loc, "<" + child.tag + "> name '" + (name != nullptr ? name->value : "") +
                                           "' is not unique" + first + "; names must be unique within a file");
+        }
+        if (c->count == ChildCount::kByPath) {
+          const XmlAttribute* p = child.find("path");
+          throw InputError(child.loc, "<" + child.tag + "> path '" + (p != nullptr ? p->value : "") +
+                                          "' is already dispersed" + first + "; combine them into one <dispersion>");
         }
         throw InputError(child.loc, "duplicate <" + child.tag + ">" + first + "; at most one is allowed in <" +
                                         node.tag + ">");
@@ -212,7 +223,9 @@ void mergeInto(XmlNode& base, const XmlNode& override_node) {
         break;
       }
     }
-    if (match != nullptr) {
+    if (match != nullptr && isByPathChild(base.tag, child.tag)) {
+      *match = child;  // a dispersion is replaced whole: its parameters depend on its distribution
+    } else if (match != nullptr) {
       mergeInto(*match, child);
     } else {
       base.children.push_back(child);

@@ -382,20 +382,11 @@ DispersionSpec readDispersion(const ElementReader& d, const ScenarioSpec& spec) 
   return out;
 }
 
-// Every <dispersion>, in order; a path may be dispersed only once (each path keys its own random
-// stream, so two dispersions of one path would draw the same numbers).
+// Every <dispersion>, in order. A path is dispersed at most once (each path keys its own random
+// stream): the merge keys dispersions by path and rejects a repeat within a file (include_merge.cpp).
 std::vector<DispersionSpec> readDispersions(const ElementReader& root, const ScenarioSpec& spec) {
   std::vector<DispersionSpec> out;
-  std::map<std::string, int> first_line;
-  for (const XmlNode* n : limitedChildren(root, "dispersion", kMaxDispersions)) {
-    const ElementReader d(*n);
-    out.push_back(readDispersion(d, spec));
-    const auto [it, inserted] = first_line.emplace(out.back().path, d.where("path").line);
-    if (!inserted) {
-      throw InputError(d.where("path"), "dispersion path '" + out.back().path + "' is already dispersed (line " +
-                                            std::to_string(it->second) + "); combine them into one <dispersion>");
-    }
-  }
+  for (const XmlNode* n : limitedChildren(root, "dispersion", kMaxDispersions)) out.push_back(readDispersion(ElementReader(*n), spec));
   return out;
 }
 

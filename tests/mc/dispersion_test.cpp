@@ -298,9 +298,9 @@ TEST_CASE("dispersion: bad dispersions in a scene are one-line input errors at t
       "  <dispersion path=\"vehicle.mass\" distribution=\"normal\" sigma=\"1\"/>\n"
       "  <dispersion path=\"vehicle.mass\" distribution=\"normal\" sigma=\"2\"/>\n");
   CHECK(twice.where().line == 4);
-  CHECK(twice.message().find("already dispersed (line 3)") != std::string::npos);
-  std::string many;
-  for (int i = 0; i < 257; ++i) many += "  <dispersion path=\"vehicle.mass\" distribution=\"normal\" sigma=\"1\"/>\n";
+  CHECK(twice.message().find("already dispersed (first at line 3)") != std::string::npos);
+  std::string many;  // distinct paths: the count is checked before any path is read
+  for (int i = 0; i < 257; ++i) many += "  <dispersion path=\"p" + std::to_string(i) + "\" distribution=\"normal\" sigma=\"1\"/>\n";
   const InputError limit = errorOf(many);
   CHECK(limit.where().line == 3 + 256);
   CHECK(limit.message().find("more than 256 <dispersion> elements") != std::string::npos);

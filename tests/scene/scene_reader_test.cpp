@@ -164,6 +164,28 @@ TEST_CASE("scene: later includes override earlier ones; the including file overr
   CHECK(s.title == "top");
 }
 
+TEST_CASE("scene: dispersions merge by path: an override replaces one whole, the others stay in order") {
+  ScratchDir dir("dispersions_by_path");
+  dir.write("campaign.xml", "<scene>\n<include file=\"" + test::dataPath("base_ok.xml") +
+                                "\"/>\n"
+                                "<dispersion path=\"vehicle.mass\" distribution=\"normal\" sigma=\"10 kg\"/>\n"
+                                "<dispersion path=\"vehicle.aero.cmq_factor\" distribution=\"uniform\" mode=\"set\" min=\"0.5\" max=\"1.5\"/>\n"
+                                "<dispersion path=\"initial.alpha\" distribution=\"normal\" sigma=\"5 deg\"/>\n</scene>");
+  const std::string top =
+      "<scene>\n<include file=\"campaign.xml\"/>\n"
+      "<dispersion path=\"vehicle.aero.cmq_factor\" distribution=\"choice\" mode=\"set\" values=\"1.5\"/>\n"
+      "<dispersion path=\"initial.beta\" distribution=\"normal\" sigma=\"2 deg\"/>\n</scene>";
+  const ScenarioSpec s = readScenarioText(top, dir.file("top.xml"));
+  REQUIRE(s.dispersions.size() == 4);
+  CHECK(s.dispersions[0].path == "vehicle.mass");
+  CHECK(s.dispersions[1].path == "vehicle.aero.cmq_factor");
+  CHECK(s.dispersions[1].dist == DispersionSpec::Distribution::kChoice);  // replaced whole: no min/max left over
+  CHECK(s.dispersions[1].values == std::vector<double>{1.5});
+  CHECK(s.dispersions[1].loc.line == 3);  // the override's line
+  CHECK(s.dispersions[2].path == "initial.alpha");
+  CHECK(s.dispersions[3].path == "initial.beta");
+}
+
 TEST_CASE("scene: include cycles through several files and too deep nesting are errors") {
   ScratchDir dir("cycles");
   dir.write("a.xml", "<scene>\n<include file=\"b.xml\"/>\n</scene>");
