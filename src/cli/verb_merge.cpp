@@ -9,6 +9,7 @@
 #include "cli/arguments.h"
 #include "cli/verbs.h"
 #include "mc/campaign_files.h"
+#include "mc/campaign_manifest.h"
 #include "mc/campaign_summary.h"
 
 namespace chutesim::cli {
@@ -30,15 +31,16 @@ std::vector<std::string> lines(const std::string& path) {
 int verbMerge(const Args& args) {
   const std::vector<OptionDecl> decls = {
       {"out", true, "folder of the merged campaign"},
-      {"cases", true, "cases the campaign should have (default: the highest case index + 1)"},
+      {"cases", true, "cases the campaign should have (default: its campaign.json's)"},
       {"help", false, "this text"},
   };
   const Arguments a(args, decls);
   if (a.has("help")) {
     std::cout << "usage: chutesim merge DIR... --out DIR [--cases N]\n\n"
                  "Merges the cases.csv and failures.csv of campaign shards into one folder, sorted by case and\n"
-                 "strategy, and writes its summary.json. Every (case, strategy) must be present exactly once:\n"
-                 "duplicates are an error, and gaps are listed (exit code 1).\n\n"
+                 "strategy, and writes its summary.json. The shards must be of one campaign (their campaign.json\n"
+                 "agree but for the shard). Every (case, strategy) must be present exactly once: duplicates are\n"
+                 "an error, and gaps are listed (exit code 1).\n\n"
               << optionsHelp(decls);
     return 0;
   }
@@ -50,7 +52,12 @@ int verbMerge(const Args& args) {
   std::vector<std::string> strategies;
   std::map<std::pair<long, std::string>, std::string> rows;
   std::vector<std::string> failure_rows;
+  mc::CampaignManifest manifest;
   for (const std::string& dir : a.positional()) {
+    const mc::CampaignManifest m = mc::readManifest((fs::path(dir) / "campaign.json").string());
+    if (dir == a.positional().front()) manifest = m;
+    const std::string differs = mc::manifestDifference(manifest, m, false);
+    if (!differs.empty()) throw std::runtime_error(dir + " is of another campaign than " + a.positional().front() + " (" + differs + ")");
     const std::vector<std::string> c = lines((fs::path(dir) / "cases.csv").string());
     if (c.empty()) throw std::runtime_error(dir + "/cases.csv is empty");
     if (header.empty()) header = c[0];
@@ -69,8 +76,11 @@ int verbMerge(const Args& args) {
       failure_rows.insert(failure_rows.end(), f.size() > 1 ? f.begin() + 1 : f.end(), f.end());
     }
   }
-  long expected = static_cast<long>(a.unsignedValue("cases", 0));
+  long expected = static_cast<long>(a.unsignedValue("cases", static_cast<unsigned long long>(manifest.cases)));
   for (const auto& [key, row] : rows) expected = std::max(expected, key.first + 1);
+  manifest.cases = expected;
+  manifest.shard_index = 0;
+  manifest.shard_count = 1;
   std::vector<std::string> gaps;
   for (long k = 0; k < expected; ++k) {
     for (const std::string& s : strategies) {
@@ -78,6 +88,7 @@ int verbMerge(const Args& args) {
     }
   }
   fs::create_directories(*out_dir);
+  mc::writeManifest(manifest, (fs::path(*out_dir) / "campaign.json").string());
   {
     std::ofstream out((fs::path(*out_dir) / "cases.csv").string(), std::ios::binary);
     out << header << '\n';

@@ -1,4 +1,4 @@
-// chutesim run SCENE [--out DIR] [--seed N]
+// chutesim run SCENE [--out DIR] [--seed N] [--case N] ...
 #include <filesystem>
 #include <iostream>
 
@@ -9,6 +9,8 @@
 #include "sim/oracle.h"
 #include "cli/verbs.h"
 #include "core/input_error.h"
+#include "mc/campaign.h"
+#include "mc/dispersion.h"
 #include "scene/scenario_reader.h"
 #include "sim/csv_timeseries_writer.h"
 #include "sim/model.h"
@@ -20,7 +22,8 @@ namespace chutesim::cli {
 int verbRun(const Args& args) {
   const std::vector<OptionDecl> decls = {
       {"out", true, "output folder (default out/run): timeseries.csv, events.csv, summary.json"},
-      {"seed", true, "seed of the case's random streams (turbulence), default 1"},
+      {"seed", true, "seed of the case's random streams (turbulence), default 1; with --case, the campaign's seed"},
+      {"case", true, "fly case N of the campaign SCENE exactly as `chutesim mc` flies it: its dispersions drawn"},
       {"strategy", true, "release strategy: time, baseline, modified, predictor, oracle (default: the scene's)"},
       {"rate", true, "flight-software rate in Hz (default: the scene's, 40)"},
       {"latency", true, "release latency in s, command to cutters (default: the scene's, 0.07)"},
@@ -29,8 +32,8 @@ int verbRun(const Args& args) {
   };
   const Arguments a(args, decls);
   if (a.has("help")) {
-    std::cout << "usage: chutesim run SCENE [--out DIR] [--seed N] [--strategy S] [--rate HZ] [--latency S]\n"
-                 "                    [--nav perfect|wind-unaware]\n\n"
+    std::cout << "usage: chutesim run SCENE [--out DIR] [--seed N] [--case N] [--strategy S] [--rate HZ]\n"
+                 "                    [--latency S] [--nav perfect|wind-unaware]\n\n"
                  "Flies one case of SCENE from drogue deployment to 20 s (or the scene's run_after_release)\n"
                  "after the drogue release, prints a summary table and writes the run's files.\n\n"
               << optionsHelp(decls);
@@ -38,13 +41,23 @@ int verbRun(const Args& args) {
   }
   if (a.positional().size() != 1) throw UsageError{"needs exactly one SCENE"};
   ScenarioSpec scene = readScenario(a.positional()[0]);
+  RunOptions options;
+  options.seed = a.unsignedValue("seed", 1);
+  // One case of a campaign: the dispersed scene and the case's seed, as the campaign derives them
+  // (mc/campaign.cpp), so that its time history can be studied, plotted or rendered.
+  if (a.has("case")) {
+    const unsigned long long index = a.unsignedValue("case", 0);
+    std::vector<mc::DrawnValue> drawn;
+    scene = mc::disperse(scene, options.seed, index, &drawn);
+    options.seed = mc::caseSeed(options.seed, index);
+    std::cout << "case " << index << " of " << scene.path << ": " << drawn.size() << " dispersed values, case seed "
+              << options.seed << "\n";
+  }
   applyRunOverrides(a, scene);
   const Model model = buildModel(scene);
   const std::filesystem::path out = a.value("out").value_or("out/run");
   std::filesystem::create_directories(out);
 
-  RunOptions options;
-  options.seed = a.unsignedValue("seed", 1);
   // The oracle tries the window on its grid, then the best release is flown again and recorded.
   if (model.scene.release.strategy == "oracle") {
     ProgressBar bar("oracle");

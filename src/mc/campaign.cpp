@@ -13,6 +13,7 @@
 #include "core/input_error.h"
 #include "core/number_format.h"
 #include "mc/campaign_files.h"
+#include "mc/campaign_manifest.h"
 #include "mc/dispersion.h"
 #include "sim/model.h"
 #include "sim/oracle.h"
@@ -92,14 +93,27 @@ CampaignReport runCampaign(const ScenarioSpec& nominal, const CampaignOptions& o
   const std::vector<std::string> riser_labels = riserLabels(nominal);
   const std::string header = casesHeader(nominal, riser_labels);
 
+  CampaignManifest manifest;
+  manifest.scene = fs::absolute(nominal.path).lexically_normal().string();
+  manifest.seed = options.seed;
+  manifest.cases = options.cases;
+  manifest.strategies = options.strategies;
+  manifest.shard_index = options.shard_index;
+  manifest.shard_count = options.shard_count;
+  manifest.oracle_grid_s = options.oracle_grid_s;
+  const std::string manifest_path = (fs::path(options.out_dir) / "campaign.json").string();
+
   // Resume: what is already finished is kept and skipped; a torn last line (kill -9 mid-write) is cut.
   std::set<std::pair<long, std::string>> done;
   if (options.resume && fs::exists(cases_path)) {
+    const std::string differs = manifestDifference(readManifest(manifest_path), manifest, true);
+    if (!differs.empty()) throw std::runtime_error("--resume: " + options.out_dir + " holds another campaign (" + differs + ")");
     done = finishedRows(cases_path, header);
     report.rows_resumed = static_cast<long>(done.size());
   } else {
     std::ofstream(cases_path, std::ios::binary | std::ios::trunc) << header << '\n';
     std::ofstream(failures_path, std::ios::binary | std::ios::trunc) << kFailuresHeader << '\n';
+    writeManifest(manifest, manifest_path);
   }
   std::ofstream cases(cases_path, std::ios::binary | std::ios::app);
   std::ofstream failures(failures_path, std::ios::binary | std::ios::app);

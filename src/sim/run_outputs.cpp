@@ -5,6 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "core/json_string.h"
 #include "core/number_format.h"
 
 namespace chutesim {
@@ -16,27 +17,6 @@ std::ofstream openOut(const std::string& path) {
   return out;
 }
 
-// JSON string with the escapes JSON requires.
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char ch : s) {
-    switch (ch) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(ch) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", ch);
-          out += buf;
-        } else {
-          out += ch;
-        }
-    }
-  }
-  return out + "\"";
-}
 
 // A JSON number; JSON has no NaN or infinity, so those become null.
 std::string num(double v) { return std::isfinite(v) ? formatNumber(v) : "null"; }
@@ -73,20 +53,20 @@ void writeOracleCsv(const OracleResult& oracle, const std::string& path) {
 std::string summaryJson(const CaseResult& r, const Model& m) {
   std::string j = "{\n";
   const auto field = [&](const std::string& key, const std::string& value, bool last = false) {
-    j += "  " + quoted(key) + ": " + value + (last ? "\n" : ",\n");
+    j += "  " + jsonQuoted(key) + ": " + value + (last ? "\n" : ",\n");
   };
-  field("scene", quoted(m.scene.path));
-  field("strategy", quoted(r.strategy));
+  field("scene", jsonQuoted(m.scene.path));
+  field("strategy", jsonQuoted(r.strategy));
   field("seed", std::to_string(r.seed));
-  field("outcome", quoted(std::string(outcomeName(r.outcome))));
-  field("diagnostic", quoted(r.diagnostic));
+  field("outcome", jsonQuoted(std::string(outcomeName(r.outcome))));
+  field("diagnostic", jsonQuoted(r.diagnostic));
   field("steps", std::to_string(r.steps));
   field("step_s", num(m.scene.integration.step_s));
   field("end_time_s", num(r.end_time_s));
   field("window_open_time_s", num(r.window_open_time_s));
   field("window_open_altitude_m", num(r.window_open_altitude_m));
   field("release_command_time_s", num(r.release_command_time_s));
-  field("release_reason", quoted(r.release_reason));
+  field("release_reason", jsonQuoted(r.release_reason));
   field("sdr_rate_hz", num(m.scene.release.rate_hz));
   field("sdr_frames", std::to_string(r.sdr_frames));
   field("sdr_invalid_frames", std::to_string(r.sdr_invalid_frames));
@@ -109,7 +89,7 @@ std::string summaryJson(const CaseResult& r, const Model& m) {
   field("free_flight_s", num(r.free_flight_s));
   std::string peaks = "{";
   for (size_t i = 0; i < r.peak_tension.size(); ++i) {
-    peaks += (i ? ", " : "") + quoted(r.peak_tension[i].name) + ": " + num(r.peak_tension[i].tension_N);
+    peaks += (i ? ", " : "") + jsonQuoted(r.peak_tension[i].name) + ": " + num(r.peak_tension[i].tension_N);
   }
   field("peak_riser_tension_N", peaks + "}");
   field("wall_time_s", num(r.wall_time_s), true);

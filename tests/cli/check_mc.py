@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 """Campaign reliability end to end, run by ctest: threads, kill -9 and resume, shards and merge,
-and the Slurm script's shard logic with a fake SLURM_ARRAY_TASK_ID.
+the campaign manifest, one case re-flown by `run --case`, and the Slurm script's shard logic with a
+fake SLURM_ARRAY_TASK_ID.
 
 Usage: check_mc.py CHUTESIM_BINARY SOURCE_DIR WORK_DIR
 Every program is started with an argument vector (never a shell string).
 """
 import csv
+import json
 import os
 import shutil
 import signal
@@ -69,6 +71,22 @@ check(r.returncode == 0, "resume after kill -9")
 check(f"{finished_before} resumed" in r.stdout, f"resume keeps the {finished_before} finished rows: " + r.stdout.splitlines()[0])
 check(rows(killed) == reference, "the resumed cases.csv equals an uninterrupted run (sorted)")
 
+other = mc(killed, "--threads", "1", "--resume", "--seed", "2")
+check(other.returncode != 0 and "another campaign (seed 1 vs 2)" in other.stderr,
+      "--resume of another campaign is refused: " + other.stderr.strip()[:120])
+
+# One case of the campaign flown alone by `run --case` gives the campaign's row.
+single = fresh("single_case")
+rc = subprocess.run([chutesim, "run", scene, "--case", "3", "--strategy", "baseline", "--out", single],
+                    capture_output=True, text=True, timeout=600)
+with open(os.path.join(single, "summary.json")) as f:
+    summary = json.load(f)
+header, body = reference
+row = next(r for r in body if r[0] == "3" and r[1] == "baseline")
+check(rc.returncode == 0 and float(row[header.index("min_alpha_total_deg")]) == summary["min_alpha_total_deg"]
+      and float(row[header.index("release_time_s")]) == summary["release_time_s"],
+      "run --case 3 flies the campaign's case 3 exactly")
+
 # Shards and merge: any number of shards gives the same result as one run.
 shard_dirs = []
 for k in range(3):
@@ -82,8 +100,14 @@ check(rows(merged) == reference, "merged shards equal one run")
 gap = subprocess.run([chutesim, "merge", shard_dirs[0], shard_dirs[1], "--out", fresh("gap"), "--cases", "8"],
                      capture_output=True, text=True)
 check(gap.returncode == 1 and "missing" in gap.stderr and "2 time" in gap.stderr, "a missing shard is listed: " + gap.stderr.strip()[:120])
+tail = subprocess.run([chutesim, "merge", shard_dirs[0], shard_dirs[2], "--out", fresh("tail")], capture_output=True, text=True)
+check(tail.returncode == 1 and "7 time" in tail.stderr, "the last cases missing are listed (cases from campaign.json)")
 dup = subprocess.run([chutesim, "merge", shard_dirs[0], shard_dirs[0], "--out", fresh("dup")], capture_output=True, text=True)
 check(dup.returncode != 0 and "twice" in dup.stderr, "a case present twice is an error")
+alien = fresh("alien")
+check(mc(alien, "--shard", "1/3", "--seed", "5").returncode == 0, "a shard of another campaign")
+mixed = subprocess.run([chutesim, "merge", shard_dirs[0], alien, "--out", fresh("mixed")], capture_output=True, text=True)
+check(mixed.returncode != 0 and "another campaign" in mixed.stderr, "shards of two campaigns do not merge: " + mixed.stderr.strip()[:120])
 
 # The Slurm script's shard logic, with a fake array task id (no Slurm needed).
 root = fresh("slurm")
