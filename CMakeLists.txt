@@ -60,7 +60,9 @@ chutesim_module(sim     PUBLIC_DEPS chutesim_core chutesim_aero chutesim_scene c
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(chutesim ${CLI_SOURCES})
 target_link_libraries(chutesim PRIVATE chutesim_mc chutesim_sim chutesim_scene chutesim_aero chutesim_core)
-target_compile_definitions(chutesim PRIVATE CHUTESIM_VERSION="${PROJECT_VERSION}")
+# The plot script is found beside the sources (or through CHUTESIM_PLOT_SCRIPT).
+target_compile_definitions(chutesim PRIVATE CHUTESIM_VERSION="${PROJECT_VERSION}"
+                                            CHUTESIM_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 
 if(CHUTESIM_FUZZ)
   foreach(target scene_reader aero_table)

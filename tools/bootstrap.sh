@@ -15,7 +15,7 @@ esac
 
 packages=(build-essential cmake pkg-config libbullet-dev libbullet-extras-dev libeigen3-dev
           libtinyxml2-dev libassimp-dev doctest-dev libpng-dev libosmesa6-dev ffmpeg python3
-          librandom123-dev)
+          librandom123-dev python3-matplotlib python3-scipy python3-numpy)
 
 missing=()
 for p in "${packages[@]}"; do

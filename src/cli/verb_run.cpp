@@ -71,15 +71,10 @@ int verbRun(const Args& args) {
               << formatNumber(oracle.best_min_alpha_total_deg) << " deg min total AoA, "
               << formatNumber(oracle.best_offset_s) << " s after window open (oracle.csv)\n";
   }
-  CsvTimeseriesWriter series((out / "timeseries.csv").string());
-  options.sink = &series;
-  Simulation sim(model, options);
-  CaseResult result = sim.run();
-  if (model.scene.release.strategy == "oracle") result.strategy = "oracle";
-  writeEventsCsv(result, (out / "events.csv").string());
-  writeSummaryJson(result, model, (out / "summary.json").string());
+  long rows = 0;
+  const CaseResult result = flyRecorded(model, options, out.string(), &rows);
   printSummaryTable(result, model, std::cout);
-  std::cout << "  wrote " << (out / "timeseries.csv").string() << " (" << series.rows() << " rows), events.csv, summary.json\n";
+  std::cout << "  wrote " << (out / "timeseries.csv").string() << " (" << rows << " rows), events.csv, summary.json\n";
   if (result.outcome == Outcome::kNumericFault) {
     std::cerr << "chutesim run: " << result.diagnostic << "\n";
     return kExitNumericFault;

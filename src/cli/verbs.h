@@ -14,5 +14,6 @@ int verbBench(const Args& args);
 int verbPredict(const Args& args);
 int verbMc(const Args& args);
 int verbMerge(const Args& args);
+int verbPlot(const Args& args);
 
 }  // namespace chutesim::cli

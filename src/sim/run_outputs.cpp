@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
 #include "core/json_string.h"
 #include "core/number_format.h"
+#include "sim/csv_timeseries_writer.h"
 
 namespace chutesim {
 namespace {
@@ -132,6 +134,18 @@ void printSummaryTable(const CaseResult& r, const Model& m, std::ostream& out) {
   std::snprintf(line, sizeof line, "  %lld steps of %.4f s, %.2f s wall, %.1fx real time\n", r.steps,
                 m.scene.integration.step_s, r.wall_time_s, r.wall_time_s > 0 ? r.end_time_s / r.wall_time_s : 0.0);
   out << line;
+}
+
+CaseResult flyRecorded(const Model& model, RunOptions options, const std::string& dir, long* rows) {
+  std::filesystem::create_directories(dir);
+  CsvTimeseriesWriter series((std::filesystem::path(dir) / "timeseries.csv").string());
+  options.sink = &series;
+  CaseResult result = Simulation(model, options).run();
+  if (model.scene.release.strategy == "oracle") result.strategy = "oracle";
+  writeEventsCsv(result, (std::filesystem::path(dir) / "events.csv").string());
+  writeSummaryJson(result, model, (std::filesystem::path(dir) / "summary.json").string());
+  if (rows) *rows = static_cast<long>(series.rows());
+  return result;
 }
 
 }  // namespace chutesim

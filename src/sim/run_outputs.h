@@ -7,6 +7,7 @@
 #include "sim/case_result.h"
 #include "sim/model.h"
 #include "sim/oracle.h"
+#include "sim/simulation.h"
 
 namespace chutesim {
 
@@ -17,5 +18,9 @@ void writeSummaryJson(const CaseResult& result, const Model& model, const std::s
 // oracle.csv: one row per release time tried.
 void writeOracleCsv(const OracleResult& oracle, const std::string& path);
 void printSummaryTable(const CaseResult& result, const Model& model, std::ostream& out);
+
+// Flies one case with its time history recorded, and leaves timeseries.csv, events.csv and
+// summary.json in `dir` (created). `rows` (optional) gets the number of time-history rows.
+CaseResult flyRecorded(const Model& model, RunOptions options, const std::string& dir, long* rows = nullptr);
 
 }  // namespace chutesim

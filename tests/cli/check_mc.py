@@ -109,6 +109,26 @@ check(mc(alien, "--shard", "1/3", "--seed", "5").returncode == 0, "a shard of an
 mixed = subprocess.run([chutesim, "merge", shard_dirs[0], alien, "--out", fresh("mixed")], capture_output=True, text=True)
 check(mixed.returncode != 0 and "another campaign" in mixed.stderr, "shards of two campaigns do not merge: " + mixed.stderr.strip()[:120])
 
+# Plots and report of a campaign folder: every figure the report names exists and is a PNG.
+plot = subprocess.run([chutesim, "plot", one], capture_output=True, text=True, timeout=600)
+check(plot.returncode == 0, "plot of a campaign folder: " + (plot.stderr.strip()[-200:] or "ok"))
+report_path = os.path.join(one, "report.md")
+report = open(report_path).read() if os.path.exists(report_path) else ""
+images = [line.split("](")[1].rstrip(")") for line in report.splitlines() if line.startswith("![")]
+check("| baseline | 8 |" in report, "report.md has the summary table")
+check(len(images) >= 6, f"report.md embeds the figures ({len(images)})")
+for name in ("min_total_aoa.png", "bag_extraction_attitude.png", "sensitivity_baseline.png"):
+    check(f"plots/{name}" in images, f"report.md embeds {name}")
+check(any("phase_planes" in i for i in images) and any("percentages" in i for i in images),
+      "report.md embeds the chosen case's phase planes and percentages")
+def is_png(path):
+    with open(path, "rb") as f:
+        return f.read(8) == b"\x89PNG\r\n\x1a\n" and os.path.getsize(path) > 10000
+check(all(is_png(os.path.join(one, i)) for i in images), "every embedded figure is a PNG of some substance")
+not_campaign = subprocess.run([chutesim, "plot", source], capture_output=True, text=True)
+check(not_campaign.returncode != 0 and "campaign.json" in not_campaign.stderr, "plot of a folder that is no campaign: " +
+      not_campaign.stderr.strip()[:120])
+
 # The Slurm script's shard logic, with a fake array task id (no Slurm needed).
 root = fresh("slurm")
 for k in range(2):

@@ -1,0 +1,13 @@
+#pragma once
+// External programs (python3 for plots, ffmpeg for video) are started from an argument vector,
+// never through a shell, so no path in a scene file or on the command line can run a command.
+#include <string>
+#include <vector>
+
+namespace chutesim::cli {
+
+// Starts argv[0] (looked up on PATH) with the arguments as given, waits for it and returns its exit
+// code. Throws std::runtime_error when it cannot be started or is killed by a signal.
+int runProgram(const std::vector<std::string>& argv);
+
+}  // namespace chutesim::cli

@@ -1,0 +1,137 @@
+// chutesim plot DIR [--case N]
+// The figures of a campaign folder and its report.md: the campaign-wide figures from cases.csv, and
+// the time-history figures of one case, which is flown again here by every strategy of the campaign
+// (bit-identical to its campaign rows) with its time history recorded.
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <map>
+
+#include "cli/arguments.h"
+#include "cli/child_process.h"
+#include "cli/verbs.h"
+#include "core/number_format.h"
+#include "mc/campaign.h"
+#include "mc/campaign_files.h"
+#include "mc/campaign_manifest.h"
+#include "mc/dispersion.h"
+#include "scene/scenario_reader.h"
+#include "sim/model.h"
+#include "sim/run_outputs.h"
+
+namespace chutesim::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Debian's interpreter, which has Debian's matplotlib and scipy (a python3 earlier on PATH, such as
+// a virtual environment, may not); CHUTESIM_PYTHON overrides.
+std::string python() {
+  if (const char* env = std::getenv("CHUTESIM_PYTHON")) return env;
+  return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+}
+
+std::string plotScript() {
+  if (const char* env = std::getenv("CHUTESIM_PLOT_SCRIPT")) return env;
+  return std::string(CHUTESIM_TOOLS_DIR) + "/plot_campaign.py";
+}
+
+// The case that shows the algorithms apart best: the largest gain of the predictor over the
+// baseline in min total AoA, or without both, the lowest min total AoA of the first strategy.
+long chooseCase(const std::string& cases_csv, const std::vector<std::string>& strategies) {
+  std::ifstream in(cases_csv, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error(cases_csv + " is empty");
+  const std::vector<std::string> header = mc::splitCsv(line);
+  const auto column = [&](const std::string& name) {
+    for (size_t i = 0; i < header.size(); ++i) {
+      if (header[i] == name) return i;
+    }
+    throw std::runtime_error(cases_csv + ": no column " + name);
+  };
+  const size_t c_case = column("case"), c_strategy = column("strategy"), c_outcome = column("outcome");
+  const size_t c_min = column("min_alpha_total_deg");
+  std::map<long, std::map<std::string, double>> mins;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> f = mc::splitCsv(line);
+    if (f.size() != header.size() || f[c_outcome] != "completed") continue;
+    mins[std::stol(f[c_case])][f[c_strategy]] = std::stod(f[c_min]);
+  }
+  const bool paired = std::count(strategies.begin(), strategies.end(), "baseline") &&
+                      std::count(strategies.begin(), strategies.end(), "predictor");
+  long best = -1;
+  double best_score = -std::numeric_limits<double>::infinity();
+  for (const auto& [index, by] : mins) {
+    double score = 0;
+    if (paired) {
+      if (!by.count("baseline") || !by.count("predictor")) continue;
+      score = by.at("predictor") - by.at("baseline");
+    } else {
+      if (!by.count(strategies.front())) continue;
+      score = -by.at(strategies.front());
+    }
+    if (score > best_score) {
+      best_score = score;
+      best = index;
+    }
+  }
+  if (best < 0) throw std::runtime_error(cases_csv + ": no completed case to plot");
+  return best;
+}
+
+}  // namespace
+
+int verbPlot(const Args& args) {
+  const std::vector<OptionDecl> decls = {
+      {"case", true, "the case whose time histories are drawn (default: the largest predictor gain over baseline)"},
+      {"help", false, "this text"},
+  };
+  const Arguments a(args, decls);
+  if (a.has("help")) {
+    std::cout << "usage: chutesim plot DIR [--case N]\n\n"
+                 "Draws the figures of the campaign folder DIR into DIR/plots and writes DIR/report.md with\n"
+                 "them and the summary table: min total AoA histograms and densities per strategy (paper\n"
+                 "figures 16 and 18), alpha against beta at bag extraction (figure 17), min total AoA against\n"
+                 "every dispersed input, and for one case flown again with its time history: the predictor's\n"
+                 "energy and time to go (figure 15), the RSS and pitch-rate percentages (figures 10 and 12),\n"
+                 "and the phase planes with the release point (figures 9 and 11). Needs python3 with\n"
+                 "matplotlib, numpy and scipy (Debian: python3-matplotlib python3-scipy).\n\n"
+              << optionsHelp(decls);
+    return 0;
+  }
+  if (a.positional().size() != 1) throw UsageError{"needs exactly one campaign DIR"};
+  const fs::path dir = a.positional()[0];
+  const mc::CampaignManifest manifest = mc::readManifest((dir / "campaign.json").string());
+  const std::string cases_csv = (dir / "cases.csv").string();
+  const long index = a.has("case") ? static_cast<long>(a.unsignedValue("case", 0)) : chooseCase(cases_csv, manifest.strategies);
+  if (index >= manifest.cases) throw UsageError{"--case " + std::to_string(index) + ": the campaign has " + std::to_string(manifest.cases) + " cases"};
+
+  // The chosen case, flown as the campaign flew it, by every strategy but the oracle.
+  const ScenarioSpec nominal = readScenario(manifest.scene);
+  const ScenarioSpec dispersed = mc::disperse(nominal, manifest.seed, static_cast<std::uint64_t>(index), nullptr);
+  const Model model = buildModel(dispersed);
+  const fs::path case_dir = dir / ("case_" + std::to_string(index));
+  for (const std::string& strategy : manifest.strategies) {
+    if (strategy == "oracle") continue;
+    Model flown = model;
+    flown.scene.release.strategy = strategy;
+    RunOptions options;
+    options.seed = mc::caseSeed(manifest.seed, static_cast<std::uint64_t>(index));
+    flyRecorded(flown, options, (case_dir / strategy).string());
+  }
+  // The strategies' thresholds, for the percentage figures.
+  std::ofstream((case_dir / "release_parameters.json").string(), std::ios::binary)
+      << "{\"trigger_pct\": " << formatNumber(model.scene.release.trigger_pct) << ", \"pitch_band_pct\": "
+      << formatNumber(model.scene.release.pitch_band_pct) << ", \"rate_hz\": " << formatNumber(model.scene.release.rate_hz)
+      << "}\n";
+  std::cout << "chutesim plot: case " << index << " flown by every strategy into " << case_dir.string() << "\n";
+  std::cout.flush();  // before the child writes to the same stream
+  const int rc = runProgram({python(), plotScript(), dir.string(), "--case", std::to_string(index)});
+  if (rc != 0) throw std::runtime_error("the plot script failed (exit " + std::to_string(rc) + ")");
+  return 0;
+}
+
+}  // namespace chutesim::cli

@@ -1,0 +1,358 @@
+#!/usr/bin/env python3
+"""Figures and report of a chutesim campaign folder; started by `chutesim plot DIR`.
+
+Usage: plot_campaign.py DIR --case N
+
+Reads DIR/cases.csv, DIR/summary.json, DIR/campaign.json and the time histories of case N that
+`chutesim plot` flew into DIR/case_N/<strategy>/. Writes PNGs into DIR/plots/ and DIR/report.md.
+The figure numbers are those of the paper (../shared/reference/sdr-paper.md, section IV).
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")  # offscreen: no display on a compute node
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from scipy.stats import gaussian_kde  # noqa: E402
+
+COLOURS = {"time": "#7f7f7f", "baseline": "#d62728", "modified": "#ff7f0e", "predictor": "#1f77b4",
+           "oracle": "#2ca02c"}
+RESULT_COLUMNS = {"outcome", "release_reason", "window_open_time_s", "release_command_time_s", "release_time_s",
+                  "min_alpha_total_deg", "apex_forward", "alpha_at_bag_extraction_deg",
+                  "beta_at_bag_extraction_deg", "energy_at_release_J", "free_flight_s", "wall_time_s"}
+DPI = 110
+
+
+def colour(strategy):
+    return COLOURS.get(strategy, "#9467bd")
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    if not rows:
+        sys.exit(f"plot: {path} is empty")
+    return rows[0], rows[1:]
+
+
+def number(text):
+    try:
+        return float(text)
+    except ValueError:
+        return math.nan
+
+
+def campaign_rows(folder):
+    """Per strategy, the completed rows as dicts; and the dispersed input columns."""
+    header, body = read_csv(os.path.join(folder, "cases.csv"))
+    first_result = header.index("outcome")
+    inputs = header[3:first_result]  # case, strategy, seed_key, then one column per dispersion
+    by_strategy = {}
+    for row in body:
+        if len(row) != len(header):
+            continue  # a torn last line of an interrupted campaign
+        r = dict(zip(header, row))
+        if r["outcome"] != "completed":
+            continue
+        by_strategy.setdefault(r["strategy"], []).append(r)
+    return by_strategy, inputs
+
+
+def column(rows, name):
+    return np.array([number(r[name]) for r in rows])
+
+
+def save(fig, folder, name):
+    path = os.path.join(folder, "plots", name)
+    fig.savefig(path, dpi=DPI, bbox_inches="tight")
+    plt.close(fig)
+    return os.path.join("plots", name)
+
+
+def min_aoa_figure(by_strategy, folder, title):
+    """Figures 16 and 18: histogram and density of the minimum total AoA per strategy."""
+    fig, (hist, dens) = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
+    bins = np.arange(0, 182, 4)
+    grid = np.linspace(0, 180, 361)
+    for s, rows in by_strategy.items():
+        x = column(rows, "min_alpha_total_deg")
+        x = x[np.isfinite(x)]
+        below = int(np.sum(x < 90))
+        label = f"{s} ({below} of {len(x)} below 90 deg)"
+        hist.hist(x, bins=bins, histtype="step", linewidth=1.6, color=colour(s), label=label)
+        if len(x) > 2 and np.std(x) > 0:
+            dens.plot(grid, gaussian_kde(x)(grid), color=colour(s), linewidth=1.8, label=s)
+    for ax in (hist, dens):
+        ax.axvline(90, color="k", linestyle="--", linewidth=1)
+        ax.grid(alpha=0.3)
+    hist.set_ylabel("cases")
+    hist.set_yscale("log")
+    hist.legend(loc="upper left", fontsize=8)
+    hist.set_title(title)
+    dens.set_xlabel("minimum total angle of attack, release to main inflation (deg)")
+    dens.set_ylabel("density (Gaussian KDE)")
+    dens.set_xlim(0, 180)
+    dens.text(88, dens.get_ylim()[1] * 0.9, "apex forward  ", ha="right", fontsize=8)
+    return save(fig, folder, "min_total_aoa.png")
+
+
+def bag_attitude_figure(by_strategy, folder):
+    """Figure 17: angle of attack against sideslip at main bag extraction."""
+    n = len(by_strategy)
+    fig, axes = plt.subplots(1, n, figsize=(3.6 * n, 3.8), sharex=True, sharey=True, squeeze=False)
+    for ax, (s, rows) in zip(axes[0], by_strategy.items()):
+        a = column(rows, "alpha_at_bag_extraction_deg")
+        b = column(rows, "beta_at_bag_extraction_deg")
+        ax.scatter(b, a, s=6, alpha=0.5, color=colour(s), edgecolors="none")
+        ax.set_title(s)
+        ax.set_xlabel("sideslip at bag extraction (deg)")
+        ax.grid(alpha=0.3)
+    axes[0][0].set_ylabel("angle of attack at bag extraction (deg)")
+    return save(fig, folder, "bag_extraction_attitude.png")
+
+
+def sensitivity_figure(by_strategy, inputs, folder, strategy):
+    """Min total AoA against every dispersed input, for one strategy."""
+    rows = by_strategy[strategy]
+    y = column(rows, "min_alpha_total_deg")
+    n = len(inputs)
+    cols = min(4, n)
+    lines = math.ceil(n / cols)
+    fig, axes = plt.subplots(lines, cols, figsize=(3.4 * cols, 2.7 * lines), sharey=True, squeeze=False)
+    for k, name in enumerate(inputs):
+        ax = axes[k // cols][k % cols]
+        x = column(rows, name)
+        ax.scatter(x, y, s=4, alpha=0.4, color=colour(strategy), edgecolors="none")
+        ok = np.isfinite(x) & np.isfinite(y)
+        if ok.sum() > 2 and np.std(x[ok]) > 0:
+            r = np.corrcoef(x[ok], y[ok])[0, 1]
+            ax.set_title(f"{name}\nr = {r:+.2f}", fontsize=8)
+        else:
+            ax.set_title(name, fontsize=8)
+        ax.axhline(90, color="k", linestyle="--", linewidth=0.8)
+        ax.tick_params(labelsize=7)
+    for k in range(n, lines * cols):
+        axes[k // cols][k % cols].axis("off")
+    for line in axes:
+        line[0].set_ylabel("min total AoA (deg)", fontsize=8)
+    fig.suptitle(f"sensitivity of the minimum total AoA to the dispersed inputs ({strategy})")
+    fig.tight_layout()
+    return save(fig, folder, f"sensitivity_{strategy}.png")
+
+
+def read_series(case_dir, strategy):
+    path = os.path.join(case_dir, strategy, "timeseries.csv")
+    if not os.path.exists(path):
+        return None
+    header, body = read_csv(path)
+    data = {}
+    for i, name in enumerate(header):
+        if name == "phase":
+            data[name] = [row[i] for row in body]
+        else:
+            data[name] = np.array([number(row[i]) for row in body])
+    with open(os.path.join(case_dir, strategy, "summary.json")) as f:
+        data["summary"] = json.load(f)
+    return data
+
+
+def window(series):
+    """Times of window open and release, from the case summary."""
+    s = series["summary"]
+    return s["window_open_time_s"], s["release_command_time_s"], s["release_time_s"]
+
+
+def mark_window(ax, series):
+    t_open, t_cmd, t_rel = window(series)
+    if t_open >= 0:
+        ax.axvline(t_open, color="k", linestyle=":", linewidth=1)
+    if t_cmd >= 0:
+        ax.axvline(t_cmd, color="k", linestyle="--", linewidth=1)
+
+
+def span(series, before, after):
+    """Indices from `before` s before window open to `after` s after the physical release."""
+    t_open, _, t_rel = window(series)
+    t = series["t_s"]
+    lo = (t_open if t_open >= 0 else t[0]) - before
+    hi = (t_rel if t_rel >= 0 else t[-1]) + after
+    return (t >= lo) & (t <= hi)
+
+
+def predictor_figure(series, folder, case):
+    """Figure 15: the predictor's energy now and predicted minimum, and the time to go."""
+    keep = span(series, 2, 1)
+    t = series["t_s"][keep]
+    e_now = series["sdr_energy_now_J"][keep]
+    e_min = series["sdr_energy_min_J"][keep]
+    t_go = series["sdr_t_go_s"][keep]
+    valid = e_now >= 0
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    ax1.plot(t[valid], e_now[valid] / 1e3, color=colour("predictor"), label="energy of a release now")
+    ax1.plot(t[valid], e_min[valid] / 1e3, color="k", linestyle="--", label="predicted minimum in the window")
+    ax1.set_ylabel("rotational energy metric, eq. 31 (kJ)")
+    ax1.legend(fontsize=8)
+    ax2.plot(t[valid], t_go[valid], color=colour("predictor"))
+    ax2.set_ylabel("time to go to the minimum (s)")
+    ax2.set_xlabel("time (s)")
+    for ax in (ax1, ax2):
+        mark_window(ax, series)
+        ax.grid(alpha=0.3)
+    ax1.set_title(f"case {case}: numeric predictor (paper figure 15)", fontsize=10)
+    ax2.set_title("dotted: window open; dashed: release command", fontsize=8)
+    return save(fig, folder, f"case_{case}_predictor.png")
+
+
+def percentages_figure(baseline, modified, folder, case, summary_scene):
+    """Figures 10 and 12: the RSS-rate percentage (baseline) and the pitch-rate percentage (modified)."""
+    panels = [(s, d) for s, d in (("baseline", baseline), ("modified", modified)) if d is not None]
+    fig, axes = plt.subplots(len(panels), 1, figsize=(8, 3.2 * len(panels)), squeeze=False)
+    for ax, (s, d) in zip(axes[:, 0], panels):
+        keep = span(d, 2, 1)
+        t = d["t_s"][keep]
+        rss = d["sdr_rss_pct"][keep]
+        ax.plot(t[rss >= 0], rss[rss >= 0], color=colour(s), label="RSS rate, % of last peak")
+        if s == "modified":
+            pitch = d["sdr_pitch_pct"][keep]
+            ok = pitch > -150
+            ax.plot(t[ok], pitch[ok], color="k", linewidth=1, label="pitch rate, % of last peak")
+            ax.axhspan(-summary_scene["pitch_band_pct"], summary_scene["pitch_band_pct"], color="k", alpha=0.07)
+        ax.axhline(summary_scene["trigger_pct"], color=colour(s), linestyle="--", linewidth=1, label="trigger")
+        mark_window(ax, d)
+        ax.set_ylabel("percent")
+        ax.set_title(f"case {case}: {s} (paper figure {'10' if s == 'baseline' else '12'})", fontsize=10)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, loc="upper right")
+    axes[-1, 0].set_xlabel("time (s)")
+    fig.tight_layout()
+    return save(fig, folder, f"case_{case}_percentages.png")
+
+
+def phase_plane_figure(series_by_strategy, folder, case):
+    """Figures 9 and 11: pitch and yaw phase planes under the drogues, with each strategy's release."""
+    fig, (pitch, yaw) = plt.subplots(1, 2, figsize=(11, 4.6))
+    any_series = next(iter(series_by_strategy.values()))
+    ride = span(any_series, 8, 0) & (any_series["t_s"] <= window(any_series)[0] + 5.5)
+    pitch.plot(any_series["alpha_deg"][ride], any_series["q_dps"][ride], color="0.6", linewidth=0.8,
+               label="ride under the drogues")
+    yaw.plot(any_series["beta_deg"][ride], any_series["r_dps"][ride], color="0.6", linewidth=0.8)
+    for s, d in series_by_strategy.items():
+        rel = d["summary"]["release_state"]
+        pitch.plot(rel["alpha_deg"], rel["q_dps"], "o", color=colour(s), markersize=8, label=f"{s} release")
+        yaw.plot(rel["beta_deg"], rel["r_dps"], "o", color=colour(s), markersize=8)
+    pitch.set_xlabel("angle of attack (deg)")
+    pitch.set_ylabel("pitch rate q (deg/s)")
+    yaw.set_xlabel("sideslip (deg)")
+    yaw.set_ylabel("yaw rate r (deg/s)")
+    for ax in (pitch, yaw):
+        ax.grid(alpha=0.3)
+    pitch.legend(fontsize=8)
+    fig.suptitle(f"case {case}: phase planes from 8 s before the window to its close (paper figures 9 and 11)")
+    return save(fig, folder, f"case_{case}_phase_planes.png")
+
+
+def aoa_history_figure(series_by_strategy, folder, case):
+    """Total AoA through release and free flight, one line per strategy."""
+    fig, ax = plt.subplots(figsize=(8, 4))
+    for s, d in series_by_strategy.items():
+        keep = span(d, 3, 4)
+        ax.plot(d["t_s"][keep], d["alpha_total_deg"][keep], color=colour(s),
+                label=f"{s}: min {d['summary']['min_alpha_total_deg']:.1f} deg")
+        ax.axvline(d["summary"]["release_time_s"], color=colour(s), linestyle="--", linewidth=0.8)
+    ax.axhline(90, color="k", linewidth=0.8)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("total angle of attack (deg)")
+    ax.set_title(f"case {case}: total AoA (dashed: each strategy's physical release)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    return save(fig, folder, f"case_{case}_total_aoa.png")
+
+
+def ci(interval):
+    return f"[{interval[0]:.4f}, {interval[1]:.4f}]"
+
+
+def summary_table(summary):
+    lines = ["| strategy | N | failed | below 90 deg | 95 % CI (Clopper-Pearson) | p0.135 | p1 | p5 | p50 "
+             "| alpha at bag (deg) | beta at bag (deg) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for s in summary["strategies"]:
+        p = s["min_alpha_total_pct_deg"]
+        a, b = s["alpha_at_bag_extraction_deg"], s["beta_at_bag_extraction_deg"]
+        lines.append(f"| {s['strategy']} | {s['n']} | {s['failed']} | {s['below_90_deg']} | {ci(s['below_90_ci95'])} "
+                     f"| {p['0.135']:.1f} | {p['1']:.1f} | {p['5']:.1f} | {p['50']:.1f} "
+                     f"| {a['mean']:.1f} ± {a['std']:.1f} | {b['mean']:.1f} ± {b['std']:.1f} |")
+    lines += ["", "Paired exact McNemar tests (apex forward under one strategy and not the other):", "",
+              "| a | b | only a | only b | p |", "|---|---|---|---|---|"]
+    for m in summary["mcnemar"]:
+        lines.append(f"| {m['a']} | {m['b']} | {m['only_a_apex_forward']} | {m['only_b_apex_forward']} "
+                     f"| {m['p_exact']:.4g} |")
+    return "\n".join(lines)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("folder")
+    parser.add_argument("--case", type=int, required=True)
+    args = parser.parse_args()
+    folder, case = args.folder, args.case
+    os.makedirs(os.path.join(folder, "plots"), exist_ok=True)
+    with open(os.path.join(folder, "campaign.json")) as f:
+        manifest = json.load(f)
+    with open(os.path.join(folder, "summary.json")) as f:
+        summary = json.load(f)
+    by_strategy, inputs = campaign_rows(folder)
+    if not by_strategy:
+        sys.exit("plot: no completed case in cases.csv")
+    title = f"{os.path.basename(manifest['scene'])}: {summary['cases']} cases"
+    figures = [("Minimum total angle of attack (paper figures 16 and 18)", min_aoa_figure(by_strategy, folder, title)),
+               ("Attitude at main bag extraction (paper figure 17)", bag_attitude_figure(by_strategy, folder))]
+    if inputs:
+        for s in by_strategy:
+            figures.append((f"Sensitivity to the dispersed inputs: {s}", sensitivity_figure(by_strategy, inputs, folder, s)))
+
+    case_dir = os.path.join(folder, f"case_{case}")
+    series = {s: d for s in manifest["strategies"] if (d := read_series(case_dir, s)) is not None}
+    case_figures = []
+    if series:
+        with open(os.path.join(case_dir, "release_parameters.json")) as f:
+            release = json.load(f)
+        case_figures.append(("Total AoA through release", aoa_history_figure(series, folder, case)))
+        case_figures.append(("Phase planes (paper figures 9 and 11)", phase_plane_figure(series, folder, case)))
+        if "baseline" in series or "modified" in series:
+            case_figures.append(("RSS-rate and pitch-rate percentages (paper figures 10 and 12)",
+                                 percentages_figure(series.get("baseline"), series.get("modified"), folder, case,
+                                                    release)))
+        if "predictor" in series:
+            case_figures.append(("Numeric predictor (paper figure 15)", predictor_figure(series["predictor"], folder, case)))
+
+    report = [f"# Campaign report: {os.path.basename(manifest['scene'])}", "",
+              f"Scene `{manifest['scene']}`, seed {manifest['seed']}, {summary['cases']} cases, strategies "
+              f"{', '.join(manifest['strategies'])}. Written by `chutesim plot`.", "", "## Summary", "",
+              summary_table(summary), ""]
+    for caption, path in figures:
+        report += [f"## {caption}", "", f"![{caption}]({path})", ""]
+    if case_figures:
+        report += [f"## Case {case}", "",
+                   "| strategy | release command (s) | release reason | min total AoA (deg) |", "|---|---|---|---|"]
+        for s, d in series.items():
+            sm = d["summary"]
+            report.append(f"| {s} | {sm['release_command_time_s']:.3f} | {sm['release_reason']} "
+                          f"| {sm['min_alpha_total_deg']:.1f} |")
+        report.append("")
+        for caption, path in case_figures:
+            report += [f"### {caption}", "", f"![{caption}]({path})", ""]
+    with open(os.path.join(folder, "report.md"), "w") as f:
+        f.write("\n".join(report))
+    print(f"plot: {len(figures) + len(case_figures)} figures in {os.path.join(folder, 'plots')}, "
+          f"{os.path.join(folder, 'report.md')}")
+
+
+if __name__ == "__main__":
+    main()
