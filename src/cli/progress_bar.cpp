@@ -9,8 +9,11 @@ namespace chutesim::cli {
 ProgressBar::ProgressBar(std::string label)
     : m_label(std::move(label)), m_enabled(isatty(STDERR_FILENO) == 1), m_start(std::chrono::steady_clock::now()) {}
 
-ProgressBar::~ProgressBar() {
+ProgressBar::~ProgressBar() { finish(); }
+
+void ProgressBar::finish() {
   if (m_drawn) std::fputc('\n', stderr);
+  m_drawn = false;
 }
 
 void ProgressBar::update(int done, int total) {

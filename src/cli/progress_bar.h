@@ -11,6 +11,7 @@ class ProgressBar {
   explicit ProgressBar(std::string label);
   ~ProgressBar();  // ends the line if anything was drawn
   void update(int done, int total);
+  void finish();  // ends the line now, before other output
 
  private:
   std::string m_label;

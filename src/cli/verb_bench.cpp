@@ -1,28 +1,110 @@
-// chutesim bench [SCENE] [--repeats N]
+// chutesim bench [SCENE] [--repeats N] | chutesim bench --campaign SCENE [--cases N] [--threads LIST]
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "cli/arguments.h"
 #include "cli/verbs.h"
+#include "cli/progress_bar.h"
+#include "mc/campaign.h"
 #include "scene/scenario_reader.h"
 #include "sim/benchmark.h"
 
 namespace chutesim::cli {
+namespace {
+
+std::vector<int> threadList(const std::string& text) {
+  std::vector<int> out;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    int t = 0;
+    try {
+      t = std::stoi(item);
+    } catch (const std::exception&) {
+      t = 0;
+    }
+    if (t < 1 || t > 256) throw UsageError{"--threads wants a list of counts 1 to 256, e.g. 1,2; got '" + text + "'"};
+    out.push_back(t);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+// The campaign benchmark (issue 4): the same campaign at each thread count, in a scratch folder, with
+// cases per second, the physics steps flown and their cost per thread against a bare Bullet world,
+// the shared ride's saving, and the speed-up over the first thread count.
+int benchCampaign(const Arguments& a) {
+  namespace fs = std::filesystem;
+  const std::string path = *a.value("campaign");
+  const ScenarioSpec scene = readScenario(path);
+  mc::CampaignOptions o;
+  o.cases = static_cast<long>(a.unsignedValue("cases", 100));
+  if (o.cases < 1 || o.cases > 1000000) throw UsageError{"--cases must be 1 to 1,000,000"};
+  const std::vector<int> threads = threadList(a.value("threads").value_or("1,2"));
+  const BenchReport bare = benchmarkScene(buildModel(scene), 1);
+  std::printf("chutesim bench --campaign %s: %ld cases x %zu strategies (%s)\n", path.c_str(), o.cases,
+              o.strategies.size(), "time, baseline, modified, predictor");
+  std::printf("  bare Bullet world: %.2f us/step (the nominal case's bodies, no forces, no risers)\n", bare.bare_us_per_step);
+  double first_wall = 0;
+  for (const int t : threads) {
+    o.threads = t;
+    o.out_dir = (fs::temp_directory_path() / ("chutesim-bench-" + std::to_string(getpid()) + "-" + std::to_string(t))).string();
+    fs::remove_all(o.out_dir);
+    ProgressBar bar("bench " + std::to_string(t) + " thread" + (t > 1 ? "s" : ""));
+    const auto start = std::chrono::steady_clock::now();
+    const mc::CampaignReport r = mc::runCampaign(scene, o, [&bar](long done, long total) {
+      bar.update(static_cast<int>(done), static_cast<int>(total));
+    });
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    bar.finish();
+    fs::remove_all(o.out_dir);
+    if (first_wall == 0) first_wall = wall * threads.front();
+    const double us_per_step = 1e6 * wall * t / static_cast<double>(r.steps_flown);
+    std::printf("  %d thread%s: %.1f s wall, %.2f cases/s, %.2f rows/s; %.3g steps flown (straight runs: %.3g, "
+                "shared ride x%.2f); %.2f us/step per thread = %.2f x bare; 3000 cases: %.1f min\n",
+                t, t > 1 ? "s" : " ", wall, static_cast<double>(o.cases) / wall,
+                static_cast<double>(r.rows_written) / wall, static_cast<double>(r.steps_flown),
+                static_cast<double>(r.steps_straight),
+                static_cast<double>(r.steps_straight) / static_cast<double>(r.steps_flown), us_per_step,
+                us_per_step / bare.bare_us_per_step, 3000.0 / (static_cast<double>(o.cases) / wall) / 60.0);
+    if (t != threads.front()) {
+      std::printf("  speed-up %d -> %d threads: %.2f\n", threads.front(), t, first_wall / threads.front() / wall);
+    }
+    if (r.failures > 0) std::printf("  (%ld rows failed)\n", r.failures);
+  }
+  return 0;
+}
+
+}  // namespace
 
 int verbBench(const Args& args) {
   const std::vector<OptionDecl> decls = {
       {"repeats", true, "runs to take the best of (default 3)"},
+      {"campaign", true, "SCENE: benchmark a Monte Carlo campaign of this scene instead"},
+      {"cases", true, "with --campaign: cases (default 100)"},
+      {"threads", true, "with --campaign: comma-separated thread counts to compare (default 1,2)"},
       {"help", false, "this text"},
   };
   const Arguments a(args, decls);
   if (a.has("help")) {
-    std::cout << "usage: chutesim bench [SCENE] [--repeats N]\n\n"
+    std::cout << "usage: chutesim bench [SCENE] [--repeats N]\n"
+                 "       chutesim bench --campaign SCENE [--cases N] [--threads LIST]\n\n"
                  "Flies SCENE (default scenes/drogue_failure.xml) without recording and prints the cost per\n"
                  "physics step, the real-time factor, and the ratio to a bare Bullet world with the same\n"
                  "bodies. Build Release for meaningful figures.\n\n"
+                 "With --campaign SCENE, flies a campaign of SCENE's dispersed cases by the four strategies at\n"
+                 "each thread count and prints cases per second, the cost per physics step against a bare\n"
+                 "Bullet world, the shared ride's saving and the speed-up between thread counts.\n\n"
               << optionsHelp(decls);
     return 0;
   }
+  if (a.has("campaign")) return benchCampaign(a);
   if (a.positional().size() > 1) throw UsageError{"takes at most one SCENE"};
   const std::string path = a.positional().empty() ? "scenes/drogue_failure.xml" : a.positional()[0];
   const Model model = buildModel(readScenario(path));

@@ -47,9 +47,15 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 // and branched at window open (sim/simulation.h), bit-identical to straight runs. The oracle tries
 // its grid from the same ride and flies its best release in full. A row's wall time is its branch's
 // plus an equal share of the ride's.
-std::vector<Finished> flyCase(const Model& model, long case_index, std::uint64_t seed,
-                              const std::vector<std::string>& pending, const std::vector<DrawnValue>& drawn,
-                              const CampaignOptions& options, const std::vector<std::string>& riser_labels) {
+struct FlownCase {
+  std::vector<Finished> rows;
+  long long steps_flown = 0;
+  long long steps_straight = 0;
+};
+
+FlownCase flyCase(const Model& model, long case_index, std::uint64_t seed, const std::vector<std::string>& pending,
+                  const std::vector<DrawnValue>& drawn, const CampaignOptions& options,
+                  const std::vector<std::string>& riser_labels) {
   const auto ride_start = std::chrono::steady_clock::now();
   RunOptions ride_options;
   ride_options.seed = seed;
@@ -61,7 +67,8 @@ std::vector<Finished> flyCase(const Model& model, long case_index, std::uint64_t
   ride.runToBranch();
   const double ride_share = secondsSince(ride_start) / static_cast<double>(pending.size());
 
-  std::vector<Finished> out;
+  FlownCase out;
+  out.steps_flown = ride.tick();
   for (const std::string& strategy : pending) {
     const auto start = std::chrono::steady_clock::now();
     CaseResult r;
@@ -76,7 +83,9 @@ std::vector<Finished> flyCase(const Model& model, long case_index, std::uint64_t
     f.strategy = strategy;
     f.row = casesRow(case_index, strategy, seed, drawn, r, riser_labels, ride_share + secondsSince(start));
     if (r.outcome != Outcome::kCompleted) f.failure = failureRow(case_index, strategy, seed, r.diagnostic);
-    out.push_back(std::move(f));
+    out.rows.push_back(std::move(f));
+    out.steps_flown += r.steps - ride.tick();
+    out.steps_straight += r.steps;
   }
   return out;
 }
@@ -141,11 +150,15 @@ CampaignReport runCampaign(const ScenarioSpec& nominal, const CampaignOptions& o
       if (pending.empty()) continue;
       const std::uint64_t seed = caseSeed(options.seed, static_cast<std::uint64_t>(case_index));
       std::vector<Finished> results;
+      long long steps_flown = 0, steps_straight = 0;
       std::vector<DrawnValue> drawn;
       try {
         const ScenarioSpec dispersed = disperse(nominal, options.seed, static_cast<std::uint64_t>(case_index), &drawn);
         const Model model = buildModel(dispersed, &nominal_model.aero);
-        results = flyCase(model, case_index, seed, pending, drawn, options, riser_labels);
+        FlownCase flown = flyCase(model, case_index, seed, pending, drawn, options, riser_labels);
+        results = std::move(flown.rows);
+        steps_flown = flown.steps_flown;
+        steps_straight = flown.steps_straight;
       } catch (const std::exception& e) {
         // A dispersed case that cannot be built (e.g. a negative mass drawn) fails; the campaign goes on.
         for (const std::string& s : pending) {
@@ -161,6 +174,8 @@ CampaignReport runCampaign(const ScenarioSpec& nominal, const CampaignOptions& o
         }
       }
       const std::lock_guard<std::mutex> lock(io);
+      report.steps_flown += steps_flown;
+      report.steps_straight += steps_straight;
       for (const Finished& f : results) {
         cases << f.row << '\n';
         if (!f.failure.empty()) {

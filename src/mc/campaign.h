@@ -28,6 +28,11 @@ struct CampaignReport {
   long rows_written = 0;     // this invocation
   long rows_resumed = 0;     // found finished in cases.csv
   long failures = 0;
+  // Physics steps of this invocation: flown (each ride once, then each branch from its branch point)
+  // and what straight runs of every row would have flown; the ratio is the shared ride's saving.
+  // The oracle's trials are not counted.
+  long long steps_flown = 0;
+  long long steps_straight = 0;
 };
 
 // Runs the campaign; `progress(done, total)` is called as rows finish (from worker threads, serialised).

@@ -39,6 +39,19 @@ PrincipalAxes principalAxes(const Mat3& inertia) {
   return out;
 }
 
+// Bullet's discrete world without the two stages that do nothing here: collision detection, since no body collides (group and mask 0), and the
+// prediction of unconstrained motion, which applies a zero damping (a factor pow(1, h) = 1) and
+// writes a predicted transform that only continuous collision detection and motion states read,
+// neither used here, and that integrateTransforms() overwrites. Results are bit-identical.
+class RiserWorld final : public btDiscreteDynamicsWorld {
+ public:
+  using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
+  void performDiscreteCollisionDetection() override {}
+
+ protected:
+  void predictUnconstraintMotion(btScalar) override {}
+};
+
 }  // namespace
 
 struct PhysicsWorld::Impl {
@@ -46,7 +59,7 @@ struct PhysicsWorld::Impl {
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
-  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+  RiserWorld world{&dispatcher, &broadphase, &solver, &collision_config};
   btEmptyShape shape;
   double gravity = kStandardGravity;
 
