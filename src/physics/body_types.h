@@ -15,6 +15,13 @@ struct BodyDesc {
   Vec3 omega_body_radps = Vec3::Zero();        // body axes
 };
 
+// Where a body is and how it moves, without its attitude (cheaper: no rotation matrix to quaternion).
+struct BodyMotion {
+  Vec3 position_m = Vec3::Zero();       // centre of mass, world
+  Vec3 velocity_mps = Vec3::Zero();     // world
+  Vec3 omega_world_radps = Vec3::Zero();
+};
+
 struct BodyState {
   Vec3 position_m = Vec3::Zero();
   Quat orientation = Quat::Identity();         // body -> world

@@ -52,10 +52,20 @@ class RiserWorld final : public btDiscreteDynamicsWorld {
   void predictUnconstraintMotion(btScalar) override {}
 };
 
+// Bullet's default pools hold 4096 contact manifolds and 4096 collision algorithms (some MB,
+// cleared on allocation); no body collides here, and a campaign builds a world per ride and branch,
+// so the pools are kept minimal (Bullet falls back to the heap should they ever fill).
+btDefaultCollisionConstructionInfo smallPools() {
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = 1;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 1;
+  return info;
+}
+
 }  // namespace
 
 struct PhysicsWorld::Impl {
-  btDefaultCollisionConfiguration collision_config;
+  btDefaultCollisionConfiguration collision_config{smallPools()};
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
@@ -249,6 +259,11 @@ BodyState PhysicsWorld::body(int handle) const {
   s.omega_world_radps = fromBt(rb.getAngularVelocity());
   s.mass_kg = rb.getInvMass() > 0 ? 1.0 / rb.getInvMass() : 0.0;
   return s;
+}
+
+BodyMotion PhysicsWorld::motion(int handle) const {
+  const btRigidBody& rb = *m_impl->at(handle).rigid;
+  return BodyMotion{fromBt(rb.getCenterOfMassPosition()), fromBt(rb.getLinearVelocity()), fromBt(rb.getAngularVelocity())};
 }
 
 RiserState PhysicsWorld::riser(int handle) const {

@@ -39,6 +39,7 @@ class PhysicsWorld {
   void step(double h_s);
 
   BodyState body(int handle) const;
+  BodyMotion motion(int handle) const;
   RiserState riser(int handle) const;
   int bodyCount() const;
   int riserCount() const;

@@ -346,7 +346,7 @@ void Simulation::runSequence() {
       case CanopyPhase::kDeploying:
         // Line stretch: the riser reaches its length; the first stage starts filling.
         if (m_world->riser(c.riser).length_m >= c.spec->riser.length_m) {
-          const BodyState st = m_world->body(c.body);
+          const BodyMotion st = m_world->motion(c.body);
           const Vec3 v_rel = st.velocity_mps - (m_model.wind.at(st.position_m.z()) + m_gust);
           c.inflation.start(t, v_rel.norm());
           c.phase = CanopyPhase::kInflating;
@@ -466,7 +466,7 @@ void Simulation::applyForces() {
   // emerges), and the apparent mass of the air they carry.
   for (Canopy& c : m_canopies) {
     if (c.body < 0) continue;
-    const BodyState st = m_world->body(c.body);
+    const BodyMotion st = m_world->motion(c.body);
     const double alt = st.position_m.z();
     const AirState air = m_model.atmosphere.at(alt);
     const Vec3 v_rel = st.velocity_mps - (m_model.wind.at(alt) + m_gust);
@@ -542,7 +542,7 @@ void Simulation::record() {
 bool Simulation::checkState() {
   // Every body, every step: finite state and nothing absurd (MuJoCo's mj_checkPos idea).
   for (int b = 0; b < m_world->bodyCount(); ++b) {
-    const BodyState st = m_world->body(b);
+    const BodyMotion st = m_world->motion(b);
     const char* what = nullptr;
     if (!finite(st.position_m) || !finite(st.velocity_mps) || !finite(st.omega_world_radps)) {
       what = "state is not finite";

@@ -135,7 +135,14 @@ with open(os.path.join(fault_out, "summary.json")) as f:
     fs = json.load(f)
 check(fs["outcome"] == "numeric_fault" and "drogue_1" in fs["diagnostic"], "summary.json records the fault")
 
-for verb in ("run", "info", "validate", "bench", "predict"):
+# The campaign benchmark runs (its figures are measurements, printed, never asserted).
+bc = run("bench", "--campaign", "scenes/campaigns/drogue_failure.xml", "--cases", "2", "--threads", "1,2")
+check(bc.returncode == 0 and "1 thread" in bc.stdout and "speed-up 1 -> 2 threads" in bc.stdout and "us/step" in bc.stdout,
+      "bench --campaign prints its per-thread-count lines and the speed-up")
+check(run("bench", "--campaign", "scenes/campaigns/drogue_failure.xml", "--threads", "0").returncode == 2,
+      "bench --campaign with a bad thread list exits 2")
+
+for verb in ("run", "info", "validate", "bench", "predict", "mc", "merge", "plot"):
     h = run(verb, "--help")
     check(h.returncode == 0 and "usage: chutesim " + verb in h.stdout, f"{verb} --help")
 
