@@ -65,13 +65,18 @@ std::string branched(Simulation branch) {
 
 const std::vector<std::string> kStrategies = {"time", "baseline", "modified", "predictor"};
 
-void checkRide(const Model& model, std::uint64_t seed) {
+Simulation rideToBranch(const Model& model, std::uint64_t seed) {
   RunOptions options;
   options.seed = seed;
   options.ride = true;
   options.ride_strategies = kStrategies;
   Simulation ride(model, options);
   ride.runToBranch();
+  return ride;
+}
+
+void checkRide(const Model& model, std::uint64_t seed) {
+  const Simulation ride = rideToBranch(model, seed);
   for (const std::string& s : kStrategies) {
     CAPTURE(s);
     CHECK(branched(ride.branch(s)) == straight(model, seed, s));
@@ -88,18 +93,14 @@ TEST_CASE("shared ride: branches at the window equal the straight runs bit for b
   ScenarioSpec scene = test::shippedScene("drogue_failure.xml");
   scene.turbulence.intensity = TurbulenceIntensity::kModerate;  // the gust stream's state is branched too
   const Model model = buildModel(scene);
-  RunOptions options;
-  options.ride = true;
-  options.ride_strategies = kStrategies;
-  Simulation ride(model, options);
-  ride.runToBranch();
+  const Simulation ride = rideToBranch(model, 7);
   REQUIRE(ride.atBranch());
   CHECK_FALSE(ride.finished());
   CHECK(ride.result().window_open_time_s < 0);  // the window opens in the branches, on this tick
   checkRide(model, 7);
 }
 
-TEST_CASE("shared ride: the nominal scene, three drogues' worth of risers re-rigged after the branch") {
+TEST_CASE("shared ride: the nominal scene, two drogues released and three mains rigged after the branch") {
   checkRide(buildModel(test::shippedScene("nominal.xml")), 3);
 }
 
@@ -117,11 +118,7 @@ TEST_CASE("shared ride: a case that ends before its branch point ends the same i
   scene.sequence.max_time_s = 20.0;  // before the window opens (about 60 s)
   const Model model = buildModel(scene);
   checkRide(model, 2);
-  RunOptions options;
-  options.ride = true;
-  options.ride_strategies = kStrategies;
-  Simulation ride(model, options);
-  ride.runToBranch();
+  const Simulation ride = rideToBranch(model, 2);
   CHECK(ride.finished());
   CHECK(ride.branch("baseline").result().outcome == Outcome::kTimedOut);
 }
