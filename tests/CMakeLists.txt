@@ -6,6 +6,7 @@ chutesim_test(sdr     LIBS chutesim_sdr chutesim_core)
 chutesim_test(nav     LIBS chutesim_nav chutesim_aero chutesim_sdr chutesim_core)
 chutesim_test(mc      LIBS chutesim_mc chutesim_sim chutesim_scene chutesim_aero chutesim_core)
 chutesim_test(sim     LIBS chutesim_sim chutesim_scene chutesim_aero chutesim_core)
+chutesim_test(render  LIBS chutesim_render chutesim_scene chutesim_core)
 
 # The command line end to end: the issue's "done when" figures, the run's files, determinism through
 # the file writer, bad input, and --help for every verb.
@@ -20,3 +21,9 @@ add_test(NAME mc_cli
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_mc.py
                  $<TARGET_FILE:chutesim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mc_work)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/mc_work)
+
+# Rendering end to end: video checked with ffprobe, PNG frames, side by side, a recorded run, names.
+add_test(NAME render_cli
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_render.py
+                 $<TARGET_FILE:chutesim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/render_work)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/render_work)

@@ -15,7 +15,7 @@ esac
 
 packages=(build-essential cmake pkg-config libbullet-dev libbullet-extras-dev libeigen3-dev
           libtinyxml2-dev libassimp-dev doctest-dev libpng-dev libosmesa6-dev ffmpeg python3
-          librandom123-dev python3-matplotlib python3-scipy python3-numpy)
+          librandom123-dev python3-matplotlib python3-scipy python3-numpy libfreetype-dev fonts-dejavu-core)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -41,5 +41,5 @@ else
   # -O1: the usual level for sanitizers, and it compiles in half the time of -O3.
   cmake -S . -B build-san -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O1 -DCHUTESIM_SANITIZE=address,undefined
   cmake --build build-san -j "$jobs"
-  ctest --test-dir build-san --output-on-failure -j "$jobs"
+  LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp" ctest --test-dir build-san --output-on-failure -j "$jobs"
 fi

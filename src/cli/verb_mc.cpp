@@ -1,15 +1,22 @@
 // chutesim mc SCENE --cases N [--strategies LIST] [--threads T] [--out DIR] [--shard K/N] [--resume] [--seed S]
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <thread>
 
 #include "cli/arguments.h"
+#include "cli/render_job.h"
 #include "cli/progress_bar.h"
 #include "cli/verbs.h"
 #include "mc/campaign.h"
+#include "mc/campaign_files.h"
 #include "mc/campaign_summary.h"
+#include "mc/dispersion.h"
+#include "core/number_format.h"
+#include "sim/model.h"
 #include "scene/scenario_reader.h"
 
 namespace chutesim::cli {
@@ -58,12 +65,13 @@ int verbMc(const Args& args) {
       {"shard", true, "K/N: fly only the cases with index mod N == K (0-based), for clusters"},
       {"resume", false, "keep the finished rows of an interrupted run in --out and fly the rest"},
       {"seed", true, "campaign seed (default 1): case k's dispersions are drawn from (seed, k, path)"},
+      {"render-worst", true, "K: then render the K rows of lowest min total AoA to DIR/render/case_N_<strategy>.mp4"},
       {"help", false, "this text"},
   };
   const Arguments a(args, decls);
   if (a.has("help")) {
     std::cout << "usage: chutesim mc SCENE --cases N [--strategies LIST] [--threads T] [--out DIR] [--shard K/N]\n"
-                 "                   [--resume] [--seed S]\n\n"
+                 "                   [--resume] [--seed S] [--render-worst K]\n\n"
                  "Flies N dispersed cases of SCENE (its <dispersion> elements), each by every strategy on the\n"
                  "same dispersed case. Rows are appended to DIR/cases.csv as they finish; failed cases go to\n"
                  "DIR/failures.csv and the campaign goes on; DIR/summary.json and the printed table give, per\n"
@@ -96,6 +104,37 @@ int verbMc(const Args& args) {
             << report.cases_in_shard << " cases x " << o.strategies.size() << " strategies; " << report.rows_written
             << " rows flown, " << report.rows_resumed << " resumed, " << report.failures << " failed\n";
   mc::printSummary(summary, std::cout);
+
+  // The worst rows (lowest min total AoA, the oracle aside), each flown again as the campaign flew it
+  // and rendered with the chase camera.
+  const long worst = static_cast<long>(a.unsignedValue("render-worst", 0));
+  if (worst > 0) {
+    std::vector<mc::CaseMin> rows;
+    for (const mc::CaseMin& m : mc::completedMins((out / "cases.csv").string())) {
+      if (m.strategy != "oracle") rows.push_back(m);
+    }
+    std::stable_sort(rows.begin(), rows.end(), [](const mc::CaseMin& x, const mc::CaseMin& y) {
+      return x.min_alpha_total_deg < y.min_alpha_total_deg;
+    });
+    rows.resize(std::min<size_t>(rows.size(), static_cast<size_t>(worst)));
+    std::filesystem::create_directories(out / "render");
+    for (const mc::CaseMin& m : rows) {
+      ScenarioSpec dispersed = mc::disperse(scene, o.seed, static_cast<std::uint64_t>(m.case_index), nullptr);
+      dispersed.release.strategy = m.strategy;
+      const Model model = buildModel(dispersed);
+      const std::string title = scene.title + ", case " + std::to_string(m.case_index);
+      VideoJob job;
+      job.out = (out / "render" / ("case_" + std::to_string(m.case_index) + "_" + m.strategy + ".mp4")).string();
+      job.mesh_path = meshPathFor(model.scene);
+      job.font_path = defaultFontPath();
+      const std::vector<RecordedRun> runs = {
+          flyForRender(model, mc::caseSeed(o.seed, static_cast<std::uint64_t>(m.case_index)), title, 4)};
+      const VideoReport r = renderVideo(runs, job);
+      std::cout << "rendered case " << m.case_index << " " << m.strategy << " (min total AoA "
+                << formatNumber(std::round(m.min_alpha_total_deg * 10) / 10) << " deg): " << job.out << ", " << r.frames
+                << " frames\n";
+    }
+  }
   return 0;
 }
 

@@ -42,24 +42,8 @@ std::string plotScript() {
 // The case that shows the algorithms apart best: the largest gain of the predictor over the
 // baseline in min total AoA, or without both, the lowest min total AoA of the first strategy.
 long chooseCase(const std::string& cases_csv, const std::vector<std::string>& strategies) {
-  std::ifstream in(cases_csv, std::ios::binary);
-  std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(cases_csv + " is empty");
-  const std::vector<std::string> header = mc::splitCsv(line);
-  const auto column = [&](const std::string& name) {
-    for (size_t i = 0; i < header.size(); ++i) {
-      if (header[i] == name) return i;
-    }
-    throw std::runtime_error(cases_csv + ": no column " + name);
-  };
-  const size_t c_case = column("case"), c_strategy = column("strategy"), c_outcome = column("outcome");
-  const size_t c_min = column("min_alpha_total_deg");
   std::map<long, std::map<std::string, double>> mins;
-  while (std::getline(in, line)) {
-    const std::vector<std::string> f = mc::splitCsv(line);
-    if (f.size() != header.size() || f[c_outcome] != "completed") continue;
-    mins[std::stol(f[c_case])][f[c_strategy]] = std::stod(f[c_min]);
-  }
+  for (const mc::CaseMin& m : mc::completedMins(cases_csv)) mins[m.case_index][m.strategy] = m.min_alpha_total_deg;
   const bool paired = std::count(strategies.begin(), strategies.end(), "baseline") &&
                       std::count(strategies.begin(), strategies.end(), "predictor");
   long best = -1;

@@ -1,6 +1,7 @@
 // chutesim run SCENE [--out DIR] [--seed N] [--case N] ...
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include "cli/arguments.h"
 #include "cli/progress_bar.h"
@@ -16,6 +17,7 @@
 #include "sim/model.h"
 #include "sim/run_outputs.h"
 #include "sim/simulation.h"
+#include "sim/snapshot_file.h"
 
 namespace chutesim::cli {
 
@@ -28,12 +30,13 @@ int verbRun(const Args& args) {
       {"rate", true, "flight-software rate in Hz (default: the scene's, 40)"},
       {"latency", true, "release latency in s, command to cutters (default: the scene's, 0.07)"},
       {"nav", true, "navigation: perfect or wind-unaware (default: the scene's)"},
+      {"snapshots", false, "also write DIR/snapshots.csv, the renderer's input (chutesim render --from DIR)"},
       {"help", false, "this text"},
   };
   const Arguments a(args, decls);
   if (a.has("help")) {
     std::cout << "usage: chutesim run SCENE [--out DIR] [--seed N] [--case N] [--strategy S] [--rate HZ]\n"
-                 "                    [--latency S] [--nav perfect|wind-unaware]\n\n"
+                 "                    [--latency S] [--nav perfect|wind-unaware] [--snapshots]\n\n"
                  "Flies one case of SCENE from drogue deployment to 20 s (or the scene's run_after_release)\n"
                  "after the drogue release, prints a summary table and writes the run's files.\n\n"
               << optionsHelp(decls);
@@ -70,6 +73,11 @@ int verbRun(const Args& args) {
               << formatNumber(model.scene.release.oracle_grid_s) << " s; best "
               << formatNumber(oracle.best_min_alpha_total_deg) << " deg min total AoA, "
               << formatNumber(oracle.best_offset_s) << " s after window open (oracle.csv)\n";
+  }
+  std::unique_ptr<SnapshotFileWriter> snapshots;
+  if (a.has("snapshots")) {
+    snapshots = std::make_unique<SnapshotFileWriter>((out / "snapshots.csv").string());
+    options.snapshots = snapshots.get();
   }
   long rows = 0;
   const CaseResult result = flyRecorded(model, options, out.string(), &rows);

@@ -15,5 +15,6 @@ int verbPredict(const Args& args);
 int verbMc(const Args& args);
 int verbMerge(const Args& args);
 int verbPlot(const Args& args);
+int verbRender(const Args& args);
 
 }  // namespace chutesim::cli

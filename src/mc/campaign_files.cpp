@@ -137,4 +137,26 @@ std::set<std::pair<long, std::string>> finishedRows(const std::string& path, con
   return done;
 }
 
+std::vector<CaseMin> completedMins(const std::string& cases_csv) {
+  std::ifstream in(cases_csv, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error("cannot read " + cases_csv + " (or it is empty)");
+  const std::vector<std::string> header = splitCsv(line);
+  const auto column = [&](const std::string& name) {
+    for (size_t i = 0; i < header.size(); ++i) {
+      if (header[i] == name) return i;
+    }
+    throw std::runtime_error(cases_csv + ": no column " + name);
+  };
+  const size_t c_case = column("case"), c_strategy = column("strategy"), c_outcome = column("outcome");
+  const size_t c_min = column("min_alpha_total_deg");
+  std::vector<CaseMin> out;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> f = splitCsv(line);
+    if (f.size() != header.size() || f[c_outcome] != "completed") continue;  // a torn tail, or a failed case
+    out.push_back(CaseMin{std::stol(f[c_case]), f[c_strategy], std::stod(f[c_min])});
+  }
+  return out;
+}
+
 }  // namespace chutesim::mc

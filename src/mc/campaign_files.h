@@ -28,6 +28,14 @@ std::string failureRow(long case_index, const std::string& strategy, std::uint64
 // off the file. Throws std::runtime_error if the header differs (another scene or other dispersions).
 std::set<std::pair<long, std::string>> finishedRows(const std::string& path, const std::string& header);
 
+// The min total AoA of every completed row of a cases.csv, in file order.
+struct CaseMin {
+  long case_index = 0;
+  std::string strategy;
+  double min_alpha_total_deg = 0;
+};
+std::vector<CaseMin> completedMins(const std::string& cases_csv);
+
 // Splits one CSV line (fields hold no commas or quotes except the quoted diagnostic, handled).
 std::vector<std::string> splitCsv(const std::string& line);
 

@@ -76,7 +76,7 @@ Simulation::Simulation(const Model& model, const RunOptions& options)
   m_turbulence = DeepPtr(std::make_unique<DrydenTurbulence>(scene.turbulence, componentSeed(options.seed, kTurbulenceTag)));
   m_result.seed = options.seed;
   if (options.ride) {
-    if (options.sink) throw std::invalid_argument("a shared ride records no time series");
+    if (options.sink || options.snapshots) throw std::invalid_argument("a shared ride records no time series");
     m_result.strategy = "ride";
     for (const std::string& name : options.ride_strategies) {
       FlightSoftwareSlot slot;
@@ -539,6 +539,60 @@ void Simulation::record() {
   m_options.sink->row(m_row, phaseName(m_phase));
 }
 
+// The renderer's view of this tick: what the truth model holds, in plain numbers.
+void Simulation::recordSnapshot() {
+  render::Snapshot& s = m_snapshot;
+  const CapsuleSample& c = m_sample;
+  s.t_s = c.t_s;
+  s.phase = std::string(phaseName(m_phase));
+  s.capsule_position_m = c.position_m;
+  s.capsule_attitude = c.attitude;
+  s.capsule_cg_body_m = m_model.scene.vehicle.cg();
+  s.altitude_m = c.altitude();
+  s.airspeed_mps = c.airspeed_mps;
+  s.alpha_deg = c.alpha_rad * kRadToDeg;
+  s.beta_deg = c.beta_rad * kRadToDeg;
+  s.alpha_total_deg = c.alpha_total_rad * kRadToDeg;
+  s.rates_dps = c.rates_body_radps * kRadToDeg;
+  s.canopies.resize(m_canopies.size());
+  s.risers.resize(m_canopies.size());
+  for (size_t i = 0; i < m_canopies.size(); ++i) {
+    const Canopy& canopy = m_canopies[i];
+    const ParachuteSpec& spec = *canopy.spec;
+    render::CanopySnapshot& out = s.canopies[i];
+    out.label = canopy.label;
+    out.kind = spec.kind == ParachuteKind::kDrogue      ? render::CanopyKind::kDrogue
+               : spec.kind == ParachuteKind::kMainPilot ? render::CanopyKind::kMainPilot
+                                                        : render::CanopyKind::kMain;
+    out.present = canopy.body >= 0;
+    out.released = canopy.phase == CanopyPhase::kReleased;
+    out.full_diameter_m = spec.nominal_diameter_m * spec.inflated_diameter_ratio;
+    out.inflation = canopy.inflation.started() ? canopy.inflation.inflation() : 0.0;
+    out.diameter_m = out.full_diameter_m * std::sqrt(out.inflation);  // D_p = D_p,full sqrt(f) (canopy.h)
+    out.reefed = canopy.inflation.started() && canopy.inflation.stage() + 1 < static_cast<int>(spec.stages.size());
+    if (out.present) {
+      const BodyMotion m = m_world->motion(canopy.body);
+      out.position_m = m.position_m;
+      out.air_velocity_mps = m.velocity_mps - (m_model.wind.at(m.position_m.z()) + m_gust);
+    }
+    render::RiserSnapshot& r = s.risers[i];
+    r.label = canopy.label;
+    r.active = canopy.riser >= 0 && m_world->riserActive(canopy.riser);
+    r.rest_length_m = spec.riser.length_m;
+    if (r.active) {
+      const RiserState st = m_world->riser(canopy.riser);
+      r.end_a_m = st.end_a_m;
+      r.end_b_m = st.end_b_m;
+      r.tension_N = st.tension_N;
+      r.taut = st.taut;
+    } else {
+      r.tension_N = 0;
+      r.taut = false;
+    }
+  }
+  m_options.snapshots->snapshot(s);
+}
+
 bool Simulation::checkState() {
   // Every body, every step: finite state and nothing absurd (MuJoCo's mj_checkPos idea).
   for (int b = 0; b < m_world->bodyCount(); ++b) {
@@ -588,6 +642,7 @@ void Simulation::step() {
     return;
   }
   if (m_tick % m_model.scene.integration.record_every == 0) record();
+  if (m_options.snapshots && m_tick % std::max(m_options.snapshot_every, 1) == 0) recordSnapshot();
   runSequence();
   if (m_options.end_at_main_inflation && m_result.main_inflation_reached) {
     finish(Outcome::kCompleted, "");

@@ -15,6 +15,7 @@
 #include "sim/case_result.h"
 #include "sim/flight_phase.h"
 #include "sim/model.h"
+#include "sim/snapshot_sink.h"
 #include "sim/timeseries_sink.h"
 
 namespace chutesim {
@@ -26,6 +27,8 @@ class DrydenTurbulence;
 struct RunOptions {
   std::uint64_t seed = 1;
   TimeseriesSink* sink = nullptr;  // optional
+  SnapshotSink* snapshots = nullptr;  // optional: the renderer's input, every snapshot_every ticks
+  int snapshot_every = 4;
   // Analysis (the oracle): command the release this long after the window opens, at physics-tick
   // resolution, instead of asking the flight software. Negative: fly the scene's strategy.
   double release_offset_s = -1.0;
@@ -103,6 +106,7 @@ class Simulation {
   void applyForces();
   void updateMetrics();
   void record();
+  void recordSnapshot();
   bool checkState();
   void addEvent(const std::string& name, const std::string& subject, const std::string& detail = "");
   void finish(Outcome outcome, const std::string& diagnostic);
@@ -133,6 +137,7 @@ class Simulation {
   Vec3 m_gust = Vec3::Zero();
   CaseResult m_result;
   std::vector<double> m_row;  // reused recording buffer
+  render::Snapshot m_snapshot;  // reused snapshot buffer
 };
 
 }  // namespace chutesim

@@ -1,0 +1,60 @@
+#pragma once
+// Camera modes and their placement: a pure function of one snapshot (no state carried between
+// frames), so any frame of a run can be rendered alone.
+#include <Eigen/Dense>
+#include <optional>
+
+#include "core/vec.h"
+#include "render/snapshot.h"
+
+namespace chutesim::render {
+
+enum class CameraMode {
+  kChase,  // behind the capsule's horizontal air-relative velocity and above it, capsule large in view
+  kSide,   // from the south looking north (a fixed world direction), following the capsule's position
+  kWide,   // frames the capsule and every attached canopy (their bounding sphere)
+};
+
+struct CameraSpec {
+  CameraMode mode = CameraMode::kChase;
+  double fov_deg = 45;                  // vertical field of view
+  std::optional<double> distance_m;     // eye to target; default by mode (chase 22 m, side 60 m, wide: fitted)
+  std::optional<double> elevation_deg;  // eye above the target's horizontal plane; default by mode
+};
+
+// A rectangle of the frame in pixels, origin at the frame's top-left corner.
+struct Viewport {
+  int x = 0;
+  int y = 0;
+  int width = 0;
+  int height = 0;
+  double aspect() const { return height > 0 ? static_cast<double>(width) / height : 1.0; }
+};
+
+struct CameraPose {
+  Vec3 eye_m = Vec3::Zero();
+  Vec3 target_m = Vec3::UnitY();
+  Vec3 up = Vec3::UnitZ();
+  double fov_y_rad = 45 * kDegToRad;
+  double aspect = 16.0 / 9.0;
+  double near_m = 0.3;
+  double far_m = 50000;
+};
+
+// Places the camera of `spec` for `snapshot` in a view of width/height `aspect`.
+CameraPose placeCamera(const Snapshot& snapshot, const CameraSpec& spec, double aspect);
+
+// The view matrix relative to the eye (the eye is the origin: world positions are given as
+// world - eye, which keeps float precision far from the world origin), and the projection (GL clip).
+Eigen::Matrix4d viewRotation(const CameraPose& pose);
+Eigen::Matrix4d projection(const CameraPose& pose);
+
+// Where `world_m` lands in `viewport` (pixels, top-down, frame coordinates), or nothing if it is
+// behind the eye.
+std::optional<Eigen::Vector2d> projectToPixel(const CameraPose& pose, const Viewport& viewport, const Vec3& world_m);
+
+// The capsule's air-relative velocity direction in world axes, from alpha and beta (core/air_angles.h):
+// down when the airspeed is too small to tell.
+Vec3 capsuleVelocityDirection(const Snapshot& snapshot);
+
+}  // namespace chutesim::render

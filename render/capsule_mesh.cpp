@@ -1,0 +1,59 @@
+#include "render/capsule_mesh.h"
+
+#include <cmath>
+
+namespace chutesim::render {
+
+Vec3 capsuleZoneColor(const std::string& zone) {
+  if (zone == "heat_shield") return {0.20, 0.15, 0.12};
+  if (zone == "backshell") return {0.86, 0.87, 0.89};
+  if (zone == "apex_side_marker") return {1.00, 0.40, 0.02};
+  if (zone == "forward_bay_cover") return {0.25, 0.42, 0.70};
+  if (zone == "tunnel_hatch") return {0.42, 0.43, 0.46};
+  if (zone == "attach_fittings") return {0.16, 0.16, 0.18};
+  if (zone == "rcs_pitch" || zone == "rcs_yaw") return {0.22, 0.22, 0.24};
+  return {0.5, 0.5, 0.5};
+}
+
+std::vector<LitVertex> buildCapsuleVertices(const MeshAsset& mesh, double crease_deg) {
+  const double cos_crease = std::cos(crease_deg * kDegToRad);
+  std::vector<LitVertex> out;
+  for (const auto& zone : mesh.zones) {
+    const Vec3 color = capsuleZoneColor(zone.name);
+    const float emission = zone.name == "apex_side_marker" ? 0.3f : 0.0f;  // bold even in shadow
+    const std::size_t nt = zone.triangles.size();
+    // Face normals (length = twice the area) and the faces around each vertex.
+    std::vector<Vec3> face(nt);
+    std::vector<Vec3> unit(nt);
+    std::vector<std::vector<int>> around(zone.vertices.size());
+    for (std::size_t f = 0; f < nt; ++f) {
+      const auto& t = zone.triangles[f];
+      const Vec3& a = zone.vertices[t[0]];
+      face[f] = (zone.vertices[t[1]] - a).cross(zone.vertices[t[2]] - a);
+      const double n = face[f].norm();
+      unit[f] = n > 0 ? Vec3(face[f] / n) : Vec3::Zero();
+      for (int k = 0; k < 3; ++k) around[t[k]].push_back(static_cast<int>(f));
+    }
+    for (std::size_t f = 0; f < nt; ++f) {
+      for (int k = 0; k < 3; ++k) {
+        const int vi = zone.triangles[f][k];
+        Vec3 sum = Vec3::Zero();
+        for (int g : around[vi]) {
+          if (unit[g].dot(unit[f]) >= cos_crease) sum += face[g];
+        }
+        const double n = sum.norm();
+        const Vec3 normal = n > 0 ? Vec3(sum / n) : unit[f];
+        const Vec3& p = zone.vertices[vi];
+        out.push_back(LitVertex{{static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())},
+                                {static_cast<float>(normal.x()), static_cast<float>(normal.y()),
+                                 static_cast<float>(normal.z())},
+                                {static_cast<float>(color.x()), static_cast<float>(color.y()),
+                                 static_cast<float>(color.z())},
+                                emission});
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace chutesim::render

@@ -1,0 +1,174 @@
+#include "render/renderer.h"
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+
+#include "render/fp_environment_guard.h"
+#include "render/gl_context.h"
+#include "render/hud.h"
+#include "render/scene_renderer.h"
+#include "scene/mesh_asset.h"
+
+namespace chutesim::render {
+namespace {
+
+void requireFile(const std::string& path, const char* what) {
+  std::error_code ec;
+  if (path.empty() || !std::filesystem::is_regular_file(path, ec)) {
+    throw std::runtime_error(std::string("cannot load ") + what + " '" + path + "': no such file");
+  }
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  GlContext context;
+  std::unique_ptr<SceneRenderer> scene;
+  std::unique_ptr<Hud> hud;
+  GLuint fbo = 0, color_rb = 0, depth_rb = 0;
+  int samples = 0;
+  Image image;
+
+  Impl(int width, int height, const RendererAssets& assets, const MeshAsset& mesh)
+      : context(width, height), image(width, height) {
+    scene = std::make_unique<SceneRenderer>(mesh);
+    hud = std::make_unique<Hud>(assets.font_path, assets.bold_font_path);
+    // Multisampled offscreen target, resolved into framebuffer 0 (the OSMesa buffer) at endFrame.
+    if (assets.msaa_samples > 1) {
+      GLint max_samples = 0;
+      glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+      samples = std::min(assets.msaa_samples, static_cast<int>(max_samples));
+    }
+    if (samples > 1) {
+      glGenFramebuffers(1, &fbo);
+      glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+      glGenRenderbuffers(1, &color_rb);
+      glBindRenderbuffer(GL_RENDERBUFFER, color_rb);
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb);
+      glGenRenderbuffers(1, &depth_rb);
+      glBindRenderbuffer(GL_RENDERBUFFER, depth_rb);
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb);
+      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        // Fall back to drawing straight into the OSMesa buffer.
+        releaseTarget();
+        samples = 0;
+      }
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    }
+    if (samples <= 1) samples = 0;
+  }
+
+  void releaseTarget() {
+    if (fbo) glDeleteFramebuffers(1, &fbo);
+    if (color_rb) glDeleteRenderbuffers(1, &color_rb);
+    if (depth_rb) glDeleteRenderbuffers(1, &depth_rb);
+    fbo = color_rb = depth_rb = 0;
+  }
+
+  ~Impl() {
+    context.makeCurrent();
+    releaseTarget();
+    hud.reset();
+    scene.reset();
+  }
+};
+
+Renderer::Renderer(int width, int height, const RendererAssets& assets) {
+  requireFile(assets.capsule_mesh_path, "capsule mesh");
+  requireFile(assets.font_path, "font");
+  requireFile(assets.bold_font_path, "font");
+  const MeshAsset mesh = loadMesh(assets.capsule_mesh_path, SourceLoc{assets.capsule_mesh_path, 0, "mesh"});
+  FpEnvironmentGuard fp;
+  m_impl = std::make_unique<Impl>(width, height, assets, mesh);
+}
+
+Renderer::~Renderer() {
+  FpEnvironmentGuard fp;
+  m_impl.reset();
+}
+
+int Renderer::width() const { return m_impl->context.width(); }
+int Renderer::height() const { return m_impl->context.height(); }
+
+Viewport Renderer::half(int index) const {
+  const int w = width() / 2;
+  return index == 0 ? Viewport{0, 0, w, height()} : Viewport{w, 0, width() - w, height()};
+}
+
+std::string Renderer::glDescription() const {
+  FpEnvironmentGuard fp;
+  m_impl->context.makeCurrent();
+  return m_impl->context.description();
+}
+
+int Renderer::msaaSamples() const { return m_impl->samples; }
+
+CameraPose Renderer::cameraFor(const Snapshot& snapshot, const CameraSpec& camera, const Viewport& viewport) {
+  return placeCamera(snapshot, camera, viewport.aspect());
+}
+
+void Renderer::beginFrame() {
+  FpEnvironmentGuard fp;
+  Impl& im = *m_impl;
+  im.context.makeCurrent();
+  glBindFramebuffer(GL_FRAMEBUFFER, im.fbo);
+  glViewport(0, 0, width(), height());
+  glDisable(GL_SCISSOR_TEST);
+  glClearColor(0, 0, 0, 1);
+  glClearDepth(1.0);
+  glDepthMask(GL_TRUE);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+void Renderer::drawView(const Snapshot& snapshot, const RunLabel& label, const CameraSpec& camera,
+                        const Viewport& viewport, const ViewOptions& options) {
+  // Clip the viewport to the frame; nothing to draw if it is empty.
+  const int x0 = std::clamp(viewport.x, 0, width()), y0 = std::clamp(viewport.y, 0, height());
+  const int x1 = std::clamp(viewport.x + viewport.width, 0, width());
+  const int y1 = std::clamp(viewport.y + viewport.height, 0, height());
+  if (x1 <= x0 || y1 <= y0) return;
+  FpEnvironmentGuard fp;
+  Impl& im = *m_impl;
+  const int w = x1 - x0, h = y1 - y0;
+  const int gl_y = height() - y1;  // GL counts rows from the bottom
+  glViewport(x0, gl_y, w, h);
+  glScissor(x0, gl_y, w, h);
+  glEnable(GL_SCISSOR_TEST);
+  glDepthMask(GL_TRUE);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  const CameraPose pose = placeCamera(snapshot, camera, static_cast<double>(w) / h);
+  im.scene->draw(snapshot, pose, x0, gl_y, w, h, SceneParts{options.capsule, options.canopies, options.risers});
+  if (options.hud) im.hud->draw(snapshot, label, w, h);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+const Image& Renderer::endFrame() {
+  FpEnvironmentGuard fp;
+  Impl& im = *m_impl;
+  const int w = width(), h = height();
+  if (im.fbo) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, im.fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glFinish();
+  // OSMesa's buffer is bottom-up; the image is top-down, opaque.
+  const auto& buffer = im.context.buffer();
+  const std::size_t row = static_cast<std::size_t>(w) * 4;
+  for (int y = 0; y < h; ++y) {
+    std::memcpy(&im.image.rgba[static_cast<std::size_t>(y) * row], &buffer[static_cast<std::size_t>(h - 1 - y) * row],
+                row);
+  }
+  for (std::size_t i = 3; i < im.image.rgba.size(); i += 4) im.image.rgba[i] = 255;
+  return im.image;
+}
+
+}  // namespace chutesim::render

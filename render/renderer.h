@@ -1,0 +1,72 @@
+#pragma once
+// The offscreen renderer: snapshots in, RGBA frames out. One frame holds one or more views (e.g.
+// two runs side by side), each a snapshot seen by a camera, with its HUD:
+//
+//   Renderer r(1280, 720, assets);
+//   r.beginFrame();
+//   r.drawView(snapshot, label, CameraSpec{CameraMode::kChase}, r.fullFrame());
+//   const Image& frame = r.endFrame();   // top-down RGBA8, valid until the next endFrame
+//
+// OSMesa (llvmpipe) 3.3 core profile, 4x MSAA resolved into the OSMesa buffer. No GL or FreeType
+// in this header. Every method saves the caller's floating-point environment and restores it, so
+// exceptions Mesa raises internally never trap the caller.
+#include <memory>
+#include <string>
+
+#include "render/camera.h"
+#include "render/font_atlas.h"
+#include "render/image.h"
+#include "render/snapshot.h"
+
+namespace chutesim::render {
+
+// What a view draws (all of it by default); parts can be left out for plain pictures and tests.
+struct ViewOptions {
+  bool hud = true;
+  bool capsule = true;
+  bool canopies = true;   // domes, suspension lines and bags
+  bool risers = true;
+};
+
+struct RendererAssets {
+  std::string capsule_mesh_path;                  // e.g. <source>/assets/mesh/capsule.obj (required)
+  std::string font_path = kDefaultFontPath;       // HUD text
+  std::string bold_font_path = kDefaultBoldFontPath;
+  int msaa_samples = 4;                           // 0 or 1 renders without multisampling
+};
+
+class Renderer {
+ public:
+  // Loads the mesh and fonts and creates the context; a missing file is a std::runtime_error naming
+  // it, a context that cannot be created a std::runtime_error saying so.
+  Renderer(int width, int height, const RendererAssets& assets);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  int width() const;
+  int height() const;
+  Viewport fullFrame() const { return Viewport{0, 0, width(), height()}; }
+  // Left or right half of the frame, for two runs side by side.
+  Viewport half(int index) const;
+
+  // Starts a frame (clears it to black).
+  void beginFrame();
+  // Draws `snapshot` seen by `camera` and its HUD into `viewport` (frame pixels, top-left origin).
+  void drawView(const Snapshot& snapshot, const RunLabel& label, const CameraSpec& camera, const Viewport& viewport,
+                const ViewOptions& options = {});
+  // Finishes the frame: the image is top-down RGBA8 and stays valid until the next endFrame.
+  const Image& endFrame();
+
+  // The camera drawView uses for a snapshot in a viewport (for overlays and tests).
+  static CameraPose cameraFor(const Snapshot& snapshot, const CameraSpec& camera, const Viewport& viewport);
+  // "renderer / version" of the GL implementation, and the MSAA samples in use.
+  std::string glDescription() const;
+  int msaaSamples() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+};
+
+}  // namespace chutesim::render

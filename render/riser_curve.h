@@ -1,0 +1,22 @@
+#pragma once
+// How a riser is drawn: straight and coloured by tension when taut, a grey sagging curve when slack.
+#include <vector>
+
+#include "core/vec.h"
+#include "render/snapshot.h"
+
+namespace chutesim::render {
+
+constexpr double kRiserTensionFullScale_N = 150e3;  // red at and above this tension
+
+// Blue (no load) -> yellow (half scale) -> red (full scale), linear 0..1 RGB.
+Vec3 riserTensionColor(double tension_N);
+// The colour of a slack riser.
+Vec3 slackRiserColor();
+
+// Points from end a to end b: the straight chord when taut (or when the rest length is not longer
+// than the chord); when slack, a parabola of the same arc length as the rest length, sagging
+// downward in the vertical plane through the chord (sag h from arc ~ c + 8 h^2 / (3 c)).
+std::vector<Vec3> riserPolyline(const RiserSnapshot& riser, int segments = 24);
+
+}  // namespace chutesim::render

@@ -1,0 +1,195 @@
+#include "cli/render_job.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+
+#include "core/json_string.h"
+#include "core/number_format.h"
+#include "render/image.h"
+#include "render/renderer.h"
+#include "render/video_encoder.h"
+#include "sim/oracle.h"
+#include "sim/simulation.h"
+#include "sim/snapshot_file.h"
+
+namespace chutesim::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+double secondsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// summary.json as written by sim/run_outputs.cpp: one key per line.
+std::map<std::string, std::string> summaryFields(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::map<std::string, std::string> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    const size_t open = line.find('"');
+    const size_t colon = line.find("\": ");
+    if (open == std::string::npos || colon == std::string::npos || open > colon) continue;
+    std::string value = line.substr(colon + 3);
+    if (!value.empty() && value.back() == ',') value.pop_back();
+    out[line.substr(open + 1, colon - open - 1)] = value;
+  }
+  return out;
+}
+
+double numberField(const std::map<std::string, std::string>& f, const std::string& key, const std::string& path) {
+  const auto it = f.find(key);
+  if (it == f.end()) throw std::runtime_error(path + ": no \"" + key + "\"");
+  return std::stod(it->second);
+}
+
+}  // namespace
+
+std::string defaultFontPath() {
+  if (const char* env = std::getenv("CHUTESIM_FONT")) return env;
+  return render::kDefaultFontPath;
+}
+
+std::string meshPathFor(const ScenarioSpec& scene) {
+  return scene.vehicle.mesh.empty() ? std::string(CHUTESIM_ASSETS_DIR) + "/mesh/capsule.obj" : scene.vehicle.mesh;
+}
+
+RecordedRun flyForRender(const Model& model, std::uint64_t seed, const std::string& title, int snapshot_every,
+                         const std::string& snapshots_csv) {
+  RunOptions options;
+  options.seed = seed;
+  options.snapshot_every = snapshot_every;
+  if (model.scene.release.strategy == "oracle") {
+    const OracleResult oracle = runOracle(model, seed, model.scene.release.oracle_grid_s);
+    if (oracle.best < 0) throw std::runtime_error("oracle: no trial completed");
+    options.release_offset_s = oracle.best_offset_s;
+  }
+  SnapshotRecorder memory;
+  std::unique_ptr<SnapshotFileWriter> file;
+  struct Both : SnapshotSink {
+    SnapshotSink* a = nullptr;
+    SnapshotSink* b = nullptr;
+    void snapshot(const render::Snapshot& s) override {
+      a->snapshot(s);
+      if (b) b->snapshot(s);
+    }
+  } both;
+  both.a = &memory;
+  if (!snapshots_csv.empty()) {
+    file = std::make_unique<SnapshotFileWriter>(snapshots_csv);
+    both.b = file.get();
+  }
+  options.snapshots = &both;
+  const CaseResult r = Simulation(model, options).run();
+  RecordedRun out;
+  out.snapshots = memory.all();
+  out.label.strategy = model.scene.release.strategy;
+  out.label.title = title;
+  out.label.release_time_s = r.release_time_s;
+  out.label.window_open_time_s = r.window_open_time_s;
+  out.label.window_close_time_s = r.window_open_time_s >= 0 ? r.window_open_time_s + model.scene.sequence.window.length_s : -1;
+  return out;
+}
+
+RecordedRun loadRecordedRun(const std::string& dir) {
+  RecordedRun out;
+  const std::string summary = (fs::path(dir) / "summary.json").string();
+  const auto f = summaryFields(summary);
+  out.snapshots = readSnapshots((fs::path(dir) / "snapshots.csv").string());
+  if (out.snapshots.empty()) throw std::runtime_error(dir + "/snapshots.csv holds no snapshot");
+  out.label.strategy = f.count("strategy") ? jsonUnquoted(f.at("strategy")) : "?";
+  out.label.title = f.count("scene") ? fs::path(jsonUnquoted(f.at("scene"))).filename().string() : dir;
+  out.label.release_time_s = numberField(f, "release_time_s", summary);
+  out.label.window_open_time_s = numberField(f, "window_open_time_s", summary);
+  // The window's close is an event of the run.
+  std::ifstream events((fs::path(dir) / "events.csv").string(), std::ios::binary);
+  std::string line;
+  while (std::getline(events, line)) {
+    const size_t comma = line.find(',');
+    if (comma != std::string::npos && line.compare(comma + 1, 13, "window_close,") == 0) {
+      out.label.window_close_time_s = std::stod(line.substr(0, comma));
+    }
+  }
+  return out;
+}
+
+VideoReport renderVideo(const std::vector<RecordedRun>& runs, const VideoJob& job) {
+  if (runs.empty() || runs.size() > 2) throw std::invalid_argument("renderVideo: one or two runs");
+  VideoReport report;
+  // The common clock: by default from 4 s before the first window to 12 s after the last release.
+  double first = runs.front().snapshots.front().t_s, last = runs.front().snapshots.back().t_s;
+  double from = 1e300, to = -1e300;
+  for (const RecordedRun& r : runs) {
+    if (r.snapshots.empty()) throw std::runtime_error("a run without snapshots");
+    first = std::max(first, r.snapshots.front().t_s);
+    last = std::min(last, r.snapshots.back().t_s);
+    from = std::min(from, r.label.window_open_time_s >= 0 ? r.label.window_open_time_s - 4.0 : r.snapshots.front().t_s);
+    to = std::max(to, r.label.release_time_s >= 0 ? r.label.release_time_s + 12.0 : r.snapshots.back().t_s);
+  }
+  report.start_s = std::clamp(job.start_s >= 0 ? job.start_s : from, first, last);
+  report.end_s = std::clamp(job.end_s >= 0 ? job.end_s : to, report.start_s, last);
+  const long frames = static_cast<long>(std::floor((report.end_s - report.start_s) * job.fps + 1e-9)) + 1;
+
+  render::RendererAssets assets;
+  assets.capsule_mesh_path = job.mesh_path;
+  assets.font_path = job.font_path;
+  render::Renderer renderer(job.width, job.height, assets);
+  render::CameraSpec camera;
+  camera.mode = job.camera == "side" ? render::CameraMode::kSide
+                : job.camera == "wide" ? render::CameraMode::kWide
+                                       : render::CameraMode::kChase;
+  std::unique_ptr<render::VideoEncoder> video;
+  if (!job.out.empty()) video = std::make_unique<render::VideoEncoder>(job.out, job.width, job.height, job.fps);
+  if (!job.frames_dir.empty()) fs::create_directories(job.frames_dir);
+
+  std::vector<size_t> at(runs.size(), 0);  // each run's snapshot: the last at or before the frame's time
+  const int n = static_cast<int>(runs.size());
+  for (long k = 0; k < frames; ++k) {
+    const double t = report.start_s + static_cast<double>(k) / job.fps;
+    auto start = std::chrono::steady_clock::now();
+    renderer.beginFrame();
+    for (int i = 0; i < n; ++i) {
+      const std::vector<render::Snapshot>& s = runs[static_cast<size_t>(i)].snapshots;
+      size_t& j = at[static_cast<size_t>(i)];
+      while (j + 1 < s.size() && s[j + 1].t_s <= t + 1e-9) ++j;
+      render::Viewport view;
+      view.x = i * job.width / n;
+      view.y = 0;
+      view.width = (i + 1) * job.width / n - view.x;
+      view.height = job.height;
+      renderer.drawView(s[j], runs[static_cast<size_t>(i)].label, camera, view);
+    }
+    const render::Image& image = renderer.endFrame();
+    report.render_s += secondsSince(start);
+    if (video) {
+      start = std::chrono::steady_clock::now();
+      video->write(image.rgba.data());
+      report.encode_s += secondsSince(start);
+    }
+    if (!job.frames_dir.empty()) {
+      start = std::chrono::steady_clock::now();
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%05ld.png", k);
+      render::writePng(image, (fs::path(job.frames_dir) / name).string());
+      report.png_s += secondsSince(start);
+    }
+    ++report.frames;
+  }
+  if (video) {
+    const auto start = std::chrono::steady_clock::now();
+    video->finish();
+    report.encode_s += secondsSince(start);
+  }
+  return report;
+}
+
+}  // namespace chutesim::cli

@@ -1,0 +1,157 @@
+// chutesim render SCENE [--case N] [--strategy S] --out FILE.mp4 [--width W --height H --fps F]
+//                 [--frames DIR] [--camera chase|side|wide] [--start S] [--end S]
+// chutesim render --compare SCENE --case N --strategies A,B --out FILE.mp4 ...
+// chutesim render --from RUN_DIR --out FILE.mp4 ...
+#include <filesystem>
+#include <iostream>
+
+#include "cli/arguments.h"
+#include "cli/render_job.h"
+#include "cli/run_overrides.h"
+#include "cli/verbs.h"
+#include "core/number_format.h"
+#include "mc/campaign.h"
+#include "mc/dispersion.h"
+#include "scene/scenario_reader.h"
+
+namespace chutesim::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+
+int dimension(const Arguments& a, const std::string& name, int fallback, int lo, int hi) {
+  const unsigned long long v = a.unsignedValue(name, static_cast<unsigned long long>(fallback));
+  if (v < static_cast<unsigned long long>(lo) || v > static_cast<unsigned long long>(hi)) {
+    throw UsageError{"--" + name + " must be " + std::to_string(lo) + " to " + std::to_string(hi)};
+  }
+  return static_cast<int>(v);
+}
+
+double seconds(const Arguments& a, const std::string& name) {
+  const auto v = a.value(name);
+  if (!v) return -1;
+  try {
+    size_t used = 0;
+    const double s = std::stod(*v, &used);
+    if (used != v->size() || !(s >= 0)) throw std::invalid_argument(*v);
+    return s;
+  } catch (const std::exception&) {
+    throw UsageError{"--" + name + " wants a time in seconds, got '" + *v + "'"};
+  }
+}
+
+std::vector<std::string> twoStrategies(const std::string& text) {
+  const size_t comma = text.find(',');
+  if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos) {
+    throw UsageError{"--strategies wants two strategies A,B, got '" + text + "'"};
+  }
+  return {text.substr(0, comma), text.substr(comma + 1)};
+}
+
+}  // namespace
+
+int verbRender(const Args& args) {
+  const std::vector<OptionDecl> decls = {
+      {"case", true, "fly case N of the campaign SCENE (its dispersions drawn as `chutesim mc` draws them)"},
+      {"seed", true, "seed of the case (default 1); with --case, the campaign's seed"},
+      {"strategy", true, "release strategy: time, baseline, modified, predictor, oracle (default: the scene's)"},
+      {"compare", false, "render the same case released by two strategies side by side (with --strategies A,B)"},
+      {"strategies", true, "with --compare: the two strategies, e.g. baseline,predictor"},
+      {"from", true, "render a recorded run folder (chutesim run --snapshots) instead of flying SCENE"},
+      {"out", true, "the video, H.264 MP4 (required unless --frames)"},
+      {"frames", true, "also write every frame as a PNG into this folder"},
+      {"width", true, "frame width in pixels, even (default 1280)"},
+      {"height", true, "frame height in pixels, even (default 720)"},
+      {"fps", true, "frames per second (default 30)"},
+      {"camera", true, "chase (follows the capsule), side (a fixed side view) or wide (the whole cluster); default chase"},
+      {"start", true, "first frame's time in s (default: 4 s before the window opens)"},
+      {"end", true, "last frame's time in s (default: 12 s after the release)"},
+      {"help", false, "this text"},
+  };
+  const Arguments a(args, decls);
+  if (a.has("help")) {
+    std::cout << "usage: chutesim render SCENE [--case N] [--seed S] [--strategy S] --out FILE.mp4\n"
+                 "                       [--width W --height H --fps F] [--frames DIR] [--camera chase|side|wide]\n"
+                 "                       [--start S] [--end S]\n"
+                 "       chutesim render --compare SCENE --case N --strategies A,B --out FILE.mp4 ...\n"
+                 "       chutesim render --from RUN_DIR --out FILE.mp4 ...\n\n"
+                 "Renders a case offscreen (OSMesa, no GPU) and encodes it with ffmpeg: the capsule, canopies\n"
+                 "scaled by their inflation, risers coloured by tension and slack when slack, sky and sea, and a\n"
+                 "HUD with time, phase, altitude, speed, total AoA (number and dial), body rates, the strategy,\n"
+                 "the window and release, and APEX FORWARD when total AoA is below 90 deg. --compare flies the\n"
+                 "same dispersed case with two strategies and shows them side by side on a common clock.\n\n"
+              << optionsHelp(decls);
+    return 0;
+  }
+  VideoJob job;
+  job.out = a.value("out").value_or("");
+  job.frames_dir = a.value("frames").value_or("");
+  if (job.out.empty() && job.frames_dir.empty()) throw UsageError{"needs --out FILE.mp4 (or --frames DIR)"};
+  job.width = dimension(a, "width", 1280, 16, 7680);
+  job.height = dimension(a, "height", 720, 16, 4320);
+  if (job.width % 2 || job.height % 2) throw UsageError{"--width and --height must be even (H.264 4:2:0)"};
+  job.fps = dimension(a, "fps", 30, 1, 240);
+  job.camera = a.value("camera").value_or("chase");
+  if (job.camera != "chase" && job.camera != "side" && job.camera != "wide") {
+    throw UsageError{"--camera must be chase, side or wide, got '" + job.camera + "'"};
+  }
+  job.start_s = seconds(a, "start");
+  job.end_s = seconds(a, "end");
+  job.font_path = defaultFontPath();
+  job.mesh_path = meshPathFor(ScenarioSpec{});
+
+  std::vector<RecordedRun> runs;
+  if (const auto from = a.value("from")) {
+    if (!a.positional().empty() || a.has("compare")) throw UsageError{"--from takes no SCENE and no --compare"};
+    runs.push_back(loadRecordedRun(*from));
+  } else {
+    if (a.positional().size() != 1) throw UsageError{"needs exactly one SCENE (or --from RUN_DIR)"};
+    ScenarioSpec scene = readScenario(a.positional()[0]);
+    std::uint64_t seed = a.unsignedValue("seed", 1);
+    std::string title = scene.title;
+    if (a.has("case")) {
+      const unsigned long long index = a.unsignedValue("case", 0);
+      scene = mc::disperse(scene, seed, index, nullptr);
+      seed = mc::caseSeed(seed, index);
+      title += ", case " + std::to_string(index);
+    }
+    job.mesh_path = meshPathFor(scene);
+    std::vector<std::string> strategies;
+    if (a.has("compare")) {
+      if (!a.has("strategies")) throw UsageError{"--compare needs --strategies A,B"};
+      if (a.has("strategy")) throw UsageError{"--compare takes --strategies A,B, not --strategy"};
+      strategies = twoStrategies(*a.value("strategies"));
+    } else if (a.has("strategies")) {
+      throw UsageError{"--strategies is for --compare; one run takes --strategy"};
+    }
+    applyRunOverrides(a, scene);
+    if (strategies.empty()) strategies.push_back(scene.release.strategy);
+    const Model model = buildModel(scene);
+    for (const std::string& s : strategies) {
+      if (s != "time" && s != "baseline" && s != "modified" && s != "predictor" && s != "oracle") {
+        throw UsageError{"unknown strategy '" + s + "' (time, baseline, modified, predictor, oracle)"};
+      }
+    }
+    for (const std::string& s : strategies) {
+      Model flown = model;
+      flown.scene.release.strategy = s;
+      std::cout << "render: flying " << title << " with " << s << "\n";
+      runs.push_back(flyForRender(flown, seed, title, 4));
+    }
+  }
+  const VideoReport r = renderVideo(runs, job);
+  const double frames = static_cast<double>(r.frames);
+  std::cout << "render: " << r.frames << " frames of " << job.width << "x" << job.height << " at " << job.fps
+            << " fps, t = " << formatNumber(r.start_s) << " to " << formatNumber(r.end_s) << " s ("
+            << formatNumber(frames / job.fps) << " s of video)\n"
+            << "  drawing " << formatNumber(std::round(frames / std::max(r.render_s, 1e-9) * 10) / 10) << " frames/s, "
+            << "encoding " << formatNumber(std::round(frames / std::max(r.encode_s, 1e-9) * 10) / 10) << " frames/s"
+            << (job.frames_dir.empty() ? "" : ", PNG " + formatNumber(std::round(frames / std::max(r.png_s, 1e-9) * 10) / 10) + " frames/s")
+            << "\n";
+  if (!job.out.empty()) std::cout << "  wrote " << job.out << "\n";
+  if (!job.frames_dir.empty()) std::cout << "  wrote " << job.frames_dir << "/frame_*.png\n";
+  return 0;
+}
+
+}  // namespace chutesim::cli

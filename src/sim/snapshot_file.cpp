@@ -1,0 +1,198 @@
+#include "sim/snapshot_file.h"
+
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/input_error.h"
+#include "core/number_format.h"
+
+namespace chutesim {
+namespace {
+
+constexpr const char* kMagic = "# chutesim snapshots v1";
+constexpr int kHeadColumns = 20;     // t_s .. r_dps
+constexpr int kCanopyColumns = 13;   // kind .. reefed
+constexpr int kRiserColumns = 10;    // active .. taut
+
+const char* kindName(render::CanopyKind k) {
+  switch (k) {
+    case render::CanopyKind::kDrogue: return "drogue";
+    case render::CanopyKind::kMainPilot: return "main_pilot";
+    case render::CanopyKind::kMain: return "main";
+  }
+  return "?";
+}
+
+std::string header(const render::Snapshot& s) {
+  std::string h = "t_s,phase,x_m,y_m,z_m,quat_w,quat_x,quat_y,quat_z,cg_x_m,cg_y_m,cg_z_m,alt_m,airspeed_mps,"
+                  "alpha_deg,beta_deg,alpha_total_deg,p_dps,q_dps,r_dps";
+  for (const render::CanopySnapshot& c : s.canopies) {
+    for (const char* f : {"kind", "present", "released", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps", "inflation",
+                          "diameter_m", "full_diameter_m", "reefed"}) {
+      h += "," + c.label + "." + f;
+    }
+  }
+  for (const render::RiserSnapshot& r : s.risers) {
+    for (const char* f : {"active", "ax_m", "ay_m", "az_m", "bx_m", "by_m", "bz_m", "rest_length_m", "tension_N", "taut"}) {
+      h += "," + r.label + ".riser." + f;
+    }
+  }
+  return h;
+}
+
+void add(std::string& line, double v) {
+  line += ',';
+  line += formatNumber(v);
+}
+
+void add(std::string& line, const Vec3& v) {
+  add(line, v.x());
+  add(line, v.y());
+  add(line, v.z());
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = line.find(',', start);
+    out.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) return out;
+    start = comma + 1;
+  }
+}
+
+}  // namespace
+
+SnapshotFileWriter::SnapshotFileWriter(const std::string& path) : m_out(path, std::ios::binary | std::ios::trunc) {
+  if (!m_out) throw std::runtime_error("cannot write " + path);
+}
+
+void SnapshotFileWriter::snapshot(const render::Snapshot& s) {
+  if (m_rows == 0) m_out << kMagic << '\n' << header(s) << '\n';
+  m_line.clear();
+  m_line += formatNumber(s.t_s);
+  m_line += ',';
+  m_line += s.phase;
+  add(m_line, s.capsule_position_m);
+  for (double q : {s.capsule_attitude.w(), s.capsule_attitude.x(), s.capsule_attitude.y(), s.capsule_attitude.z()}) add(m_line, q);
+  add(m_line, s.capsule_cg_body_m);
+  for (double v : {s.altitude_m, s.airspeed_mps, s.alpha_deg, s.beta_deg, s.alpha_total_deg}) add(m_line, v);
+  add(m_line, s.rates_dps);
+  for (const render::CanopySnapshot& c : s.canopies) {
+    m_line += ',';
+    m_line += kindName(c.kind);
+    add(m_line, c.present ? 1 : 0);
+    add(m_line, c.released ? 1 : 0);
+    add(m_line, c.position_m);
+    add(m_line, c.air_velocity_mps);
+    for (double v : {c.inflation, c.diameter_m, c.full_diameter_m}) add(m_line, v);
+    add(m_line, c.reefed ? 1 : 0);
+  }
+  for (const render::RiserSnapshot& r : s.risers) {
+    add(m_line, r.active ? 1 : 0);
+    add(m_line, r.end_a_m);
+    add(m_line, r.end_b_m);
+    add(m_line, r.rest_length_m);
+    add(m_line, r.tension_N);
+    add(m_line, r.taut ? 1 : 0);
+  }
+  m_line += '\n';
+  m_out << m_line;
+  ++m_rows;
+}
+
+std::vector<render::Snapshot> readSnapshots(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(SourceLoc{path, 0, ""}, "cannot read the snapshots file");
+  std::string line;
+  int line_no = 1;
+  if (!std::getline(in, line) || line != kMagic) throw InputError(SourceLoc{path, 1, ""}, "not a chutesim snapshots file");
+  if (!std::getline(in, line)) throw InputError(SourceLoc{path, 2, ""}, "no header");
+  ++line_no;
+  const std::vector<std::string> head = split(line);
+  const size_t body = head.size() - kHeadColumns;
+  if (head.size() < kHeadColumns || body % (kCanopyColumns + kRiserColumns) != 0) {
+    throw InputError(SourceLoc{path, line_no, ""}, "unexpected header of " + std::to_string(head.size()) + " columns");
+  }
+  const size_t n = body / (kCanopyColumns + kRiserColumns);
+  std::vector<std::string> labels;
+  for (size_t i = 0; i < n; ++i) {
+    const std::string& first = head[kHeadColumns + i * kCanopyColumns];
+    labels.push_back(first.substr(0, first.rfind(".kind")));
+  }
+  std::vector<render::Snapshot> out;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const std::vector<std::string> f = split(line);
+    if (f.size() != head.size()) {
+      throw InputError(SourceLoc{path, line_no, ""}, std::to_string(f.size()) + " fields, the header has " + std::to_string(head.size()));
+    }
+    size_t k = 0;
+    const auto num = [&]() {
+      const std::string& t = f[k++];
+      double v = 0;
+      const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+      if (r.ec != std::errc() || r.ptr != t.data() + t.size() || !std::isfinite(v)) {
+        throw InputError(SourceLoc{path, line_no, ""}, "column " + head[k - 1] + ": not a finite number: '" + t + "'");
+      }
+      return v;
+    };
+    const auto vec = [&]() {
+      const double x = num(), y = num(), z = num();
+      return Vec3(x, y, z);
+    };
+    render::Snapshot s;
+    s.t_s = num();
+    s.phase = f[k++];
+    s.capsule_position_m = vec();
+    const double qw = num(), qx = num(), qy = num(), qz = num();
+    s.capsule_attitude = Quat(qw, qx, qy, qz);
+    s.capsule_cg_body_m = vec();
+    s.altitude_m = num();
+    s.airspeed_mps = num();
+    s.alpha_deg = num();
+    s.beta_deg = num();
+    s.alpha_total_deg = num();
+    s.rates_dps = vec();
+    s.canopies.resize(n);
+    s.risers.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+      render::CanopySnapshot& c = s.canopies[i];
+      c.label = labels[i];
+      const std::string& kind = f[k++];
+      if (kind == "drogue") {
+        c.kind = render::CanopyKind::kDrogue;
+      } else if (kind == "main_pilot") {
+        c.kind = render::CanopyKind::kMainPilot;
+      } else if (kind == "main") {
+        c.kind = render::CanopyKind::kMain;
+      } else {
+        throw InputError(SourceLoc{path, line_no, ""}, "column " + head[k - 1] + ": unknown canopy kind '" + kind + "'");
+      }
+      c.present = num() != 0;
+      c.released = num() != 0;
+      c.position_m = vec();
+      c.air_velocity_mps = vec();
+      c.inflation = num();
+      c.diameter_m = num();
+      c.full_diameter_m = num();
+      c.reefed = num() != 0;
+    }
+    for (size_t i = 0; i < n; ++i) {
+      render::RiserSnapshot& r = s.risers[i];
+      r.label = labels[i];
+      r.active = num() != 0;
+      r.end_a_m = vec();
+      r.end_b_m = vec();
+      r.rest_length_m = num();
+      r.tension_N = num();
+      r.taut = num() != 0;
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace chutesim

@@ -1,0 +1,109 @@
+// The renderer's pure geometry: camera placement, canopy poses and riser curves (no GL).
+#include <doctest/doctest.h>
+
+#include "render/camera.h"
+#include "render/canopy_pose.h"
+#include "render/riser_curve.h"
+#include "render_fixture.h"
+
+namespace chutesim::render::test {
+
+TEST_CASE("camera placement is a pure function of the snapshot") {
+  const Snapshot s = testSnapshot();
+  for (const CameraMode mode : {CameraMode::kChase, CameraMode::kSide, CameraMode::kWide}) {
+    CameraSpec spec;
+    spec.mode = mode;
+    const CameraPose a = placeCamera(s, spec, 16.0 / 9.0), b = placeCamera(s, spec, 16.0 / 9.0);
+    CHECK(a.eye_m == b.eye_m);
+    CHECK(a.target_m == b.target_m);
+    CHECK(a.eye_m.z() > s.capsule_position_m.z() - 1e-9);  // never below the capsule by default
+  }
+  // Chase: the capsule projects to the middle of the view, 22 m away; heat-shield-forward descent
+  // gives a velocity straight down.
+  const Viewport vp{0, 0, 1280, 720};
+  const CameraPose chase = placeCamera(s, CameraSpec{}, vp.aspect());
+  CHECK((capsuleVelocityDirection(s) + Vec3::UnitZ()).norm() < 1e-9);
+  CHECK((chase.eye_m - s.capsule_position_m).norm() == doctest::Approx(22));
+  const auto c = projectToPixel(chase, vp, s.capsule_position_m);
+  REQUIRE(c);
+  CHECK(c->x() == doctest::Approx(640).epsilon(1e-6));
+  CHECK(c->y() == doctest::Approx(360).epsilon(1e-6));
+  // Behind the eye: nothing.
+  CHECK_FALSE(projectToPixel(chase, vp, chase.eye_m + (chase.eye_m - chase.target_m)));
+  // Side: from the south, whatever the attitude.
+  CameraSpec side;
+  side.mode = CameraMode::kSide;
+  const CameraPose sp = placeCamera(apexForwardSnapshot(), side, vp.aspect());
+  CHECK(sp.eye_m.y() < s.capsule_position_m.y() - 50);
+  CHECK(std::abs(sp.eye_m.x() - s.capsule_position_m.x()) < 1e-9);
+}
+
+TEST_CASE("the wide camera frames the capsule and every attached canopy") {
+  Snapshot s = testSnapshot();
+  CanopySnapshot far = s.canopies[0];
+  far.label = "drogue_2";
+  far.position_m = Vec3(30, 10, 1040);
+  s.canopies.push_back(far);
+  CameraSpec spec;
+  spec.mode = CameraMode::kWide;
+  const Viewport vp{0, 0, 640, 360};
+  const CameraPose pose = placeCamera(s, spec, vp.aspect());
+  for (const Vec3& p : {s.capsule_position_m, canopyPose(s.canopies[0], s).boundCentre(), far.position_m}) {
+    const auto px = projectToPixel(pose, vp, p);
+    REQUIRE(px);
+    CHECK(px->x() > 0);
+    CHECK(px->x() < 640);
+    CHECK(px->y() > 0);
+    CHECK(px->y() < 360);
+  }
+}
+
+TEST_CASE("canopy pose: apex along the riser, reefed narrower and longer, bagged when packed") {
+  const Snapshot s = testSnapshot();
+  const CanopyPose open = canopyPose(s.canopies[0], s);
+  CHECK(open.visible);
+  CHECK_FALSE(open.packed);
+  CHECK((open.axis - Vec3::UnitZ()).norm() < 1e-9);
+  CHECK(open.radius_m == doctest::Approx(3.5));
+  CHECK((open.confluence_m - s.risers[0].end_b_m).norm() < 1e-9);
+  Snapshot reefed = s;
+  reefed.canopies[0].diameter_m = 2.5;
+  reefed.canopies[0].reefed = true;
+  const CanopyPose r = canopyPose(reefed.canopies[0], reefed);
+  CHECK(r.radius_m < open.radius_m);
+  CHECK(r.height_m > open.height_m);
+  Snapshot bag = s;
+  bag.canopies[0].diameter_m = 0;
+  CHECK(canopyPose(bag.canopies[0], bag).packed);
+  // No riser: the apex points downwind (against the air velocity).
+  Snapshot loose = s;
+  loose.risers.clear();
+  loose.canopies[0].air_velocity_mps = Vec3(10, 0, 0);
+  CHECK((canopyPose(loose.canopies[0], loose).axis + Vec3::UnitX()).norm() < 1e-9);
+  Snapshot gone = s;
+  gone.canopies[0].present = false;
+  CHECK_FALSE(canopyPose(gone.canopies[0], gone).visible);
+}
+
+TEST_CASE("riser curve: straight when taut, a sag of the rest length when slack") {
+  RiserSnapshot r = testSnapshot().risers[0];
+  CHECK(riserPolyline(r).size() == 2);
+  r.taut = false;
+  r.end_b_m = r.end_a_m + Vec3(16, 0, 12);  // 20 m chord
+  r.rest_length_m = 22;
+  const auto p = riserPolyline(r, 64);
+  REQUIRE(p.size() == 65);
+  double length = 0, lowest = 1e9;
+  for (std::size_t i = 1; i < p.size(); ++i) length += (p[i] - p[i - 1]).norm();
+  for (const auto& q : p) lowest = std::min(lowest, q.z() - r.end_a_m.z() - 12.0 * (q.x() - r.end_a_m.x()) / 16.0);
+  CHECK(length == doctest::Approx(22).epsilon(0.02));
+  CHECK(lowest < -2);  // it hangs below the chord
+  CHECK((p.front() - r.end_a_m).norm() < 1e-12);
+  CHECK((p.back() - r.end_b_m).norm() < 1e-12);
+  // Colours: blue at no load, red at full scale and above.
+  CHECK(riserTensionColor(0).z() > 0.9);
+  CHECK(riserTensionColor(200e3).x() > 0.9);
+  CHECK(riserTensionColor(200e3).y() < 0.1);
+}
+
+}  // namespace chutesim::render::test

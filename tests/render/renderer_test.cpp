@@ -1,0 +1,373 @@
+// The renderer end to end on llvmpipe: what a frame shows, checked with tolerant image measurements.
+#include <doctest/doctest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <stdexcept>
+
+#include "render/riser_curve.h"
+#include "render_fixture.h"
+
+namespace chutesim::render::test {
+namespace {
+
+ViewOptions bodiesOnly(bool capsule, bool canopies, bool risers) {
+  ViewOptions o;
+  o.hud = false;
+  o.capsule = capsule;
+  o.canopies = canopies;
+  o.risers = risers;
+  return o;
+}
+
+// Pixels where `a` differs from `b` by more than `threshold` in some channel.
+Box differingPixels(const Image& a, const Image& b, int threshold = 24) {
+  Box box;
+  for (int y = 0; y < a.height; ++y) {
+    for (int x = 0; x < a.width; ++x) {
+      if (maxChannelDiff(a, b, x, y) > threshold) box.add(x, y);
+    }
+  }
+  return box;
+}
+
+// Orange: bright red with some green and little blue (shading changes brightness, not hue).
+bool isApexMarkerColour(const std::uint8_t* p) {
+  return p[0] > 150 && p[1] > 0.25 * p[0] && p[1] < 0.65 * p[0] && p[2] < 0.25 * p[0];
+}
+bool isStrongRed(const std::uint8_t* p) { return p[0] > 200 && p[1] < 70 && p[2] < 70; }
+bool isReddish(const std::uint8_t* p) { return p[0] > 150 && p[0] - p[1] > 80 && p[0] - p[2] > 80; }
+bool isGrey(const std::uint8_t* p) {
+  return p[0] > 100 && p[0] < 215 && std::abs(p[0] - p[1]) < 22 && std::abs(p[1] - p[2]) < 22;
+}
+
+// Strongly red pixels of a view, leaving out its top-right corner (the AoA dial).
+long strongRedOutsideDial(const Image& im, const Viewport& vp) {
+  long n = 0;
+  for (int y = vp.y; y < vp.y + vp.height; ++y) {
+    for (int x = vp.x; x < vp.x + vp.width; ++x) {
+      const bool dial = x > vp.x + 0.62 * vp.width && y < vp.y + 0.45 * vp.height;
+      if (!dial && isStrongRed(im.pixel(x, y))) ++n;
+    }
+  }
+  return n;
+}
+
+// Whether a pixel within `radius` of (x, y) passes `test`.
+template <class F>
+bool near(const Image& im, double x, double y, int radius, F test) {
+  for (int dy = -radius; dy <= radius; ++dy) {
+    for (int dx = -radius; dx <= radius; ++dx) {
+      const int px = static_cast<int>(std::lround(x)) + dx, py = static_cast<int>(std::lround(y)) + dy;
+      if (px >= 0 && py >= 0 && px < im.width && py < im.height && test(im.pixel(px, py))) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("the chase camera shows the capsule at the centre of the frame, at a plausible size") {
+  const Snapshot s = testSnapshot();
+  const Image background = renderOne(s, testLabel(), bodiesOnly(false, false, false));
+  const Image capsule = renderOne(s, testLabel(), bodiesOnly(true, false, false));
+  const Box box = differingPixels(capsule, background);
+  REQUIRE(box.count > 0);
+  INFO("capsule box x " << box.x0 << ".." << box.x1 << " y " << box.y0 << ".." << box.y1 << " pixels " << box.count);
+  CHECK(std::abs(box.cx() - 320) < 0.08 * 640);
+  CHECK(std::abs(box.cy() - 180) < 0.10 * 360);
+  // 5 m across at 22 m with a 45 deg vertical field: about a quarter of the height tall and wide.
+  CHECK(box.height() > 0.15 * 360);
+  CHECK(box.height() < 0.55 * 360);
+  CHECK(box.width() > 0.10 * 640);
+  CHECK(box.width() < 0.40 * 640);
+  CHECK(box.count > 0.4 * box.width() * box.height());  // a solid body, not a few stray pixels
+
+  // The background itself: sky above, darker sea below.
+  const std::uint8_t* sky = background.pixel(320, 2);
+  const std::uint8_t* sea = background.pixel(320, 357);
+  CHECK(sky[2] > sky[0]);
+  CHECK(sea[0] + sea[1] + sea[2] < sky[0] + sky[1] + sky[2]);
+}
+
+TEST_CASE("apex forward: the marker moves to the other end of the capsule and the warning appears") {
+  const RunLabel label = testLabel();
+  const Snapshot nominal = testSnapshot();
+  const Snapshot flipped = apexForwardSnapshot();
+  // The side camera (fixed direction: from the south, level) sees the same side of both; the chase
+  // camera would move with the velocity, which alpha = 20 deg tilts toward the south.
+  CameraSpec side;
+  side.mode = CameraMode::kSide;
+  side.distance_m = 22;
+  side.elevation_deg = 0;
+  const Image bg = renderOne(nominal, label, bodiesOnly(false, false, false), side);
+  const Image a = renderOne(nominal, label, bodiesOnly(true, false, false), side);
+  const Image b = renderOne(flipped, label, bodiesOnly(true, false, false), side);
+
+  // Marker pixels relative to the capsule's box: nominal (apex up) above the middle, flipped below.
+  const auto markerCentre = [&](const Image& im, Box& marker) {
+    const Box body = differingPixels(im, bg);
+    for (int y = body.y0; y <= body.y1; ++y) {
+      for (int x = body.x0; x <= body.x1; ++x) {
+        if (isApexMarkerColour(im.pixel(x, y))) marker.add(x, y);
+      }
+    }
+    double sum = 0;
+    int n = 0;
+    for (int y = body.y0; y <= body.y1; ++y) {
+      for (int x = body.x0; x <= body.x1; ++x) {
+        if (isApexMarkerColour(im.pixel(x, y))) {
+          sum += y;
+          ++n;
+        }
+      }
+    }
+    return n > 0 ? (sum / n - body.y0) / body.height() : -1.0;
+  };
+  Box ma, mb;
+  const double ya = markerCentre(a, ma), yb = markerCentre(b, mb);
+  INFO("marker pixels " << ma.count << " / " << mb.count << ", relative heights " << ya << " / " << yb);
+  CHECK(ma.count > 30);
+  CHECK(mb.count > 30);
+  // The stripe runs 0.9..2.1 m from the nose of a 3.3 m capsule: nearer the heat shield, so low on
+  // the upright capsule and high on the flipped one.
+  CHECK(ya > 0.5);
+  CHECK(yb > 0);
+  CHECK(yb < 0.5);
+  CHECK(ya - yb > 0.08);
+
+  // Strongly red text only when apex forward (outside the dial, whose needle also turns red). The
+  // riser is loaded moderately here: at full scale it would be as red as the warning.
+  Snapshot nominal_hud = nominal, flipped_hud = flipped;
+  nominal_hud.risers[0].tension_N = flipped_hud.risers[0].tension_N = 60e3;
+  const Image hud_nominal = renderOne(nominal_hud, label);
+  const Image hud_flipped = renderOne(flipped_hud, label);
+  const long red_nominal = strongRedOutsideDial(hud_nominal, Viewport{0, 0, 640, 360});
+  const long red_flipped = strongRedOutsideDial(hud_flipped, Viewport{0, 0, 640, 360});
+  INFO("strongly red pixels outside the dial: nominal " << red_nominal << ", apex forward " << red_flipped);
+  CHECK(red_flipped > 400);
+  CHECK(red_nominal < 20);
+}
+
+TEST_CASE("the HUD draws text on its panel and shows the snapshot's time") {
+  const RunLabel label = testLabel();
+  Snapshot s = testSnapshot();
+  const Image plain = renderOne(s, label, bodiesOnly(true, true, true));
+  const Image with_hud = renderOne(s, label);
+  s.t_s = 47.5;
+  const Image later = renderOne(s, label);
+
+  // The state panel: top-left, 15 text sizes wide (text size 11 px at 640x360).
+  const int x1 = 170, y1 = 130;
+  const auto bright = [](const std::uint8_t* p) { return p[0] > 200 && p[1] > 200 && p[2] > 200; };
+  long bright_hud = 0, bright_plain = 0, changed = 0;
+  double lum_hud = 0, lum_plain = 0;
+  for (int y = 0; y < y1; ++y) {
+    for (int x = 0; x < x1; ++x) {
+      bright_hud += bright(with_hud.pixel(x, y));
+      bright_plain += bright(plain.pixel(x, y));
+      changed += bright(with_hud.pixel(x, y)) != bright(later.pixel(x, y));
+      lum_hud += with_hud.pixel(x, y)[0] + with_hud.pixel(x, y)[1] + with_hud.pixel(x, y)[2];
+      lum_plain += plain.pixel(x, y)[0] + plain.pixel(x, y)[1] + plain.pixel(x, y)[2];
+    }
+  }
+  INFO("bright pixels with HUD " << bright_hud << ", without " << bright_plain << ", changed by the time " << changed);
+  CHECK(bright_hud > 150);
+  CHECK(bright_plain < 10);
+  CHECK(lum_hud < lum_plain);  // the panel darkens what is behind it
+  CHECK(changed > 15);
+}
+
+TEST_CASE("risers: taut and loaded is drawn red along its line, slack is a grey sagging curve") {
+  const RunLabel label = testLabel();
+  const Snapshot taut = testSnapshot();
+  const Viewport vp{0, 0, 640, 360};
+  const Image im = renderOne(taut, label, bodiesOnly(false, false, true));
+  const CameraPose cam = Renderer::cameraFor(taut, CameraSpec{}, vp);
+  int inside = 0, red = 0;
+  for (int i = 1; i < 40; ++i) {
+    const Vec3 p = taut.risers[0].end_a_m + (taut.risers[0].end_b_m - taut.risers[0].end_a_m) * (i / 40.0);
+    const auto px = projectToPixel(cam, vp, p);
+    if (!px || px->x() < 3 || px->y() < 3 || px->x() > 636 || px->y() > 356) continue;
+    ++inside;
+    red += near(im, px->x(), px->y(), 2, isReddish);
+  }
+  INFO("taut riser: " << red << " of " << inside << " samples reddish");
+  REQUIRE(inside > 5);
+  CHECK(red >= 0.8 * inside);
+
+  Snapshot slack = testSnapshot();
+  slack.risers[0].end_b_m = Vec3(0, 0, 1016.2);  // 14 m chord for a 29.5 m riser
+  slack.risers[0].taut = false;
+  slack.risers[0].tension_N = 0;
+  slack.canopies[0].position_m = slack.risers[0].end_b_m;
+  const Image sl = renderOne(slack, label, bodiesOnly(false, false, true));
+  const CameraPose cam2 = Renderer::cameraFor(slack, CameraSpec{}, vp);
+  const std::vector<Vec3> curve = riserPolyline(slack.risers[0]);
+  int inside2 = 0, grey = 0, reddish = 0;
+  double max_offset_px = 0;
+  const auto a_px = projectToPixel(cam2, vp, slack.risers[0].end_a_m);
+  for (std::size_t i = 1; i + 1 < curve.size(); ++i) {
+    const auto px = projectToPixel(cam2, vp, curve[i]);
+    if (!px || px->x() < 3 || px->y() < 3 || px->x() > 636 || px->y() > 356) continue;
+    ++inside2;
+    grey += near(sl, px->x(), px->y(), 2, isGrey);
+    reddish += near(sl, px->x(), px->y(), 2, isReddish);
+    max_offset_px = std::max(max_offset_px, std::abs(px->x() - a_px->x()));
+  }
+  INFO("slack riser: " << grey << " of " << inside2 << " samples grey, " << reddish << " reddish, sag " << max_offset_px
+                       << " px");
+  REQUIRE(inside2 > 5);
+  CHECK(grey >= 0.8 * inside2);
+  CHECK(reddish == 0);
+  CHECK(max_offset_px > 20);  // visibly curved, not the straight chord
+}
+
+TEST_CASE("two views side by side fill their own halves") {
+  Renderer& r = sharedRenderer(640, 360);
+  Snapshot left = testSnapshot(), right = apexForwardSnapshot();
+  left.risers[0].tension_N = right.risers[0].tension_N = 60e3;
+  r.beginFrame();
+  r.drawView(left, testLabel(), CameraSpec{}, r.half(0));
+  CameraSpec wide;
+  wide.mode = CameraMode::kWide;
+  r.drawView(right, testLabel(), wide, r.half(1));
+  const Image& im = r.endFrame();
+  if (const char* dir = std::getenv("CHUTESIM_RENDER_TEST_OUT")) writePng(im, std::string(dir) + "/side_by_side.png");
+  long black = 0;
+  for (std::size_t i = 0; i < im.rgba.size(); i += 4) black += im.rgba[i] + im.rgba[i + 1] + im.rgba[i + 2] == 0;
+  CHECK(black == 0);  // nothing of the cleared frame is left
+  // The apex-forward warning is in the right half only.
+  const long red_left = strongRedOutsideDial(im, r.half(0)), red_right = strongRedOutsideDial(im, r.half(1));
+  INFO("strongly red pixels: left " << red_left << ", right " << red_right);
+  CHECK(red_right > 200);
+  CHECK(red_left < 20);
+}
+
+TEST_CASE("missing assets are errors naming the file") {
+  RendererAssets a = testAssets();
+  a.font_path = "/nonexistent/NoSuchFont.ttf";
+  CHECK_THROWS_WITH_AS(Renderer(64, 36, a), doctest::Contains("/nonexistent/NoSuchFont.ttf"), std::runtime_error);
+  a = testAssets();
+  a.capsule_mesh_path = "/nonexistent/capsule.obj";
+  CHECK_THROWS_WITH_AS(Renderer(64, 36, a), doctest::Contains("/nonexistent/capsule.obj"), std::runtime_error);
+  CHECK_THROWS_AS(Renderer(0, 36, testAssets()), std::runtime_error);
+}
+
+// Timing only (asserts nothing about speed): `test_render --no-skip -tc="*frame rate*"`.
+TEST_CASE("frame rate at 1280x720 and 640x360" * doctest::skip()) {
+  for (const auto& [w, h, msaa] : {std::tuple{1280, 720, 4}, std::tuple{1280, 720, 2}, std::tuple{1280, 720, 0}, std::tuple{640, 360, 4}}) {
+    RendererAssets assets = testAssets();
+    assets.msaa_samples = msaa;
+    Renderer r(w, h, assets);
+    const Snapshot s = testSnapshot();
+    const RunLabel label = testLabel();
+    for (const CameraMode mode : {CameraMode::kChase, CameraMode::kWide}) {
+      ViewOptions options;
+      if (std::getenv("CHUTESIM_RENDER_BG_ONLY")) options = ViewOptions{false, false, false, false};
+      CameraSpec cam;
+      cam.mode = mode;
+      r.beginFrame();
+      r.drawView(s, label, cam, r.fullFrame());
+      r.endFrame();  // warm-up: shader variants compile on first use
+      const int frames = 100;
+      const auto t0 = std::chrono::steady_clock::now();
+      for (int i = 0; i < frames; ++i) {
+        Snapshot si = s;
+        si.t_s += i * 0.04;
+        r.beginFrame();
+        r.drawView(si, label, cam, r.fullFrame(), options);
+        r.endFrame();
+      }
+      const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const char* mode_name = mode == CameraMode::kChase ? "chase" : "wide";
+      MESSAGE(w << "x" << h << " " << std::string(mode_name) << ", msaa " << r.msaaSamples() << ": " << frames / sec << " fps");
+    }
+  }
+}
+
+}  // namespace chutesim::render::test
+
+namespace chutesim::render::test {
+
+// Three mains on 50 m risers, one still reefed, a drogue cut away drifting off: for looking at.
+Snapshot mainClusterSnapshot() {
+  Snapshot s = testSnapshot();
+  s.phase = "main_inflation";
+  s.t_s = 171.2;
+  s.alpha_total_deg = 158;
+  s.airspeed_mps = 25;
+  s.canopies.clear();
+  s.risers.clear();
+  const Vec3 apex = s.capsule_position_m + Vec3(0, 0, 2.2);
+  for (int i = 0; i < 3; ++i) {
+    const double az = 2.0 * kPi * i / 3.0 + 0.4;
+    CanopySnapshot c;
+    c.label = "main_" + std::to_string(i + 1);
+    c.kind = CanopyKind::kMain;
+    c.present = true;
+    c.position_m = apex + 50.0 * Vec3(0.22 * std::cos(az), 0.22 * std::sin(az), 0.975).normalized();
+    c.air_velocity_mps = Vec3(0, 0, -25);
+    c.full_diameter_m = 30;
+    c.diameter_m = i == 2 ? 11 : 30;
+    c.reefed = i == 2;
+    c.inflation = i == 2 ? 0.4 : 1.0;
+    s.canopies.push_back(c);
+    RiserSnapshot r;
+    r.label = c.label;
+    r.active = true;
+    r.end_a_m = apex;
+    r.end_b_m = c.position_m;
+    r.rest_length_m = 49.5;
+    r.taut = true;
+    r.tension_N = i == 2 ? 30e3 : 95e3;
+    s.risers.push_back(r);
+  }
+  CanopySnapshot d;
+  d.label = "drogue_1";
+  d.present = true;
+  d.released = true;
+  d.position_m = s.capsule_position_m + Vec3(40, 25, 60);
+  d.air_velocity_mps = Vec3(5, 0, -20);
+  d.diameter_m = 4;
+  d.full_diameter_m = 7;
+  s.canopies.push_back(d);
+  CanopySnapshot pilot;
+  pilot.label = "pilot_1";
+  pilot.kind = CanopyKind::kMainPilot;
+  pilot.present = true;
+  pilot.position_m = s.capsule_position_m + Vec3(0, 8, 30);
+  pilot.air_velocity_mps = Vec3(0, 0, -25);
+  s.canopies.push_back(pilot);  // diameter 0: still bagged
+  return s;
+}
+
+// Writes 1280x720 frames of every camera to $CHUTESIM_RENDER_TEST_OUT (or the temp folder):
+// `test_render --no-skip -tc="*gallery*"`.
+TEST_CASE("gallery of camera modes at 1280x720" * doctest::skip()) {
+  const char* env = std::getenv("CHUTESIM_RENDER_TEST_OUT");
+  const std::string dir = env ? env : std::filesystem::temp_directory_path().string();
+  Renderer r(1280, 720, testAssets());
+  const std::pair<const char*, Snapshot> shots[] = {
+      {"drogue", testSnapshot()}, {"apex_forward", apexForwardSnapshot()}, {"mains", mainClusterSnapshot()}};
+  const std::pair<const char*, CameraMode> modes[] = {
+      {"chase", CameraMode::kChase}, {"side", CameraMode::kSide}, {"wide", CameraMode::kWide}};
+  for (const auto& [name, snap] : shots) {
+    for (const auto& [mode_name, mode] : modes) {
+      CameraSpec cam;
+      cam.mode = mode;
+      r.beginFrame();
+      r.drawView(snap, testLabel(), cam, r.fullFrame());
+      writePng(r.endFrame(), dir + "/gallery_" + name + "_" + mode_name + ".png");
+    }
+  }
+  r.beginFrame();
+  CameraSpec wide;
+  wide.mode = CameraMode::kWide;
+  r.drawView(mainClusterSnapshot(), testLabel(), wide, r.half(0));
+  r.drawView(apexForwardSnapshot(), testLabel(), CameraSpec{}, r.half(1));
+  writePng(r.endFrame(), dir + "/gallery_side_by_side.png");
+  MESSAGE("gallery written to " << dir);
+}
+
+}  // namespace chutesim::render::test

@@ -1,0 +1,130 @@
+// The renderer's snapshots: recorded by the executive with what the truth model holds, and read
+// back from snapshots.csv bit for bit, so a recorded run renders the same later.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <unistd.h>
+
+#include "core/input_error.h"
+#include "scene_fixture.h"
+#include "sim/simulation.h"
+#include "sim/snapshot_file.h"
+
+using namespace chutesim;
+
+namespace {
+
+struct Tee : SnapshotSink {
+  SnapshotSink* a;
+  SnapshotSink* b;
+  Tee(SnapshotSink* x, SnapshotSink* y) : a(x), b(y) {}
+  void snapshot(const render::Snapshot& s) override {
+    a->snapshot(s);
+    b->snapshot(s);
+  }
+};
+
+void checkSame(const render::Snapshot& x, const render::Snapshot& y) {
+  CHECK(x.t_s == y.t_s);
+  CHECK(x.phase == y.phase);
+  CHECK(x.capsule_position_m == y.capsule_position_m);
+  CHECK(x.capsule_attitude.coeffs() == y.capsule_attitude.coeffs());
+  CHECK(x.capsule_cg_body_m == y.capsule_cg_body_m);
+  CHECK(x.alpha_total_deg == y.alpha_total_deg);
+  CHECK(x.rates_dps == y.rates_dps);
+  REQUIRE(x.canopies.size() == y.canopies.size());
+  for (size_t i = 0; i < x.canopies.size(); ++i) {
+    const auto& a = x.canopies[i];
+    const auto& b = y.canopies[i];
+    CHECK(a.label == b.label);
+    CHECK(a.kind == b.kind);
+    CHECK(a.present == b.present);
+    CHECK(a.released == b.released);
+    CHECK(a.position_m == b.position_m);
+    CHECK(a.air_velocity_mps == b.air_velocity_mps);
+    CHECK(a.inflation == b.inflation);
+    CHECK(a.diameter_m == b.diameter_m);
+    CHECK(a.reefed == b.reefed);
+    const auto& r = x.risers[i];
+    const auto& q = y.risers[i];
+    CHECK(r.active == q.active);
+    CHECK(r.end_a_m == q.end_a_m);
+    CHECK(r.end_b_m == q.end_b_m);
+    CHECK(r.tension_N == q.tension_N);
+    CHECK(r.taut == q.taut);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("snapshots: what the executive records is the truth, and snapshots.csv gives it back exactly") {
+  const Model model = buildModel(test::shippedScene("nominal.xml"));
+  const std::string path = (std::filesystem::temp_directory_path() / ("snapshots_" + std::to_string(getpid()) + ".csv")).string();
+  SnapshotRecorder memory;
+  std::vector<render::Snapshot> read;
+  {
+    SnapshotFileWriter file(path);
+    Tee tee(&memory, &file);
+    RunOptions options;
+    options.snapshots = &tee;
+    options.snapshot_every = 40;  // 10 Hz keeps the test short
+    Simulation(model, options).run();
+  }
+  read = readSnapshots(path);
+  std::filesystem::remove(path);
+  REQUIRE(read.size() == memory.all().size());
+  REQUIRE(read.size() > 700);  // about 80 s at 10 Hz
+  for (size_t k = 0; k < read.size(); k += 37) checkSame(memory.all()[k], read[k]);
+  checkSame(memory.all().back(), read.back());
+
+  // The truth in them: two drogues and three pilots and mains; the drogues taut and inflated under
+  // the ride, released after; tension in the riser of an inflated canopy; the CG and attitude as sampled.
+  const render::Snapshot* ride = nullptr;
+  const render::Snapshot* end = &read.back();
+  for (const auto& s : read) {
+    if (s.phase == "drogue_ride" && s.t_s > 30) {
+      ride = &s;
+      break;
+    }
+  }
+  REQUIRE(ride != nullptr);
+  REQUIRE(ride->canopies.size() == 8);
+  CHECK(ride->canopies[0].kind == render::CanopyKind::kDrogue);
+  CHECK(ride->canopies[0].present);
+  CHECK(ride->canopies[0].inflation == doctest::Approx(1.0));
+  CHECK(ride->risers[0].active);
+  CHECK(ride->risers[0].taut);
+  CHECK(ride->risers[0].tension_N > 1000);
+  CHECK((ride->risers[0].end_b_m - ride->canopies[0].position_m).norm() < 1e-9);  // the riser ends at the canopy
+  CHECK_FALSE(ride->canopies[7].present);  // the mains are still stowed
+  CHECK(end->canopies[0].released);
+  CHECK_FALSE(end->risers[0].active);
+  CHECK(end->canopies[7].present);
+  CHECK(end->capsule_cg_body_m == model.scene.vehicle.cg());
+}
+
+TEST_CASE("snapshots: a file that is not one, or a damaged row, is an input error naming file and line") {
+  const std::string path = (std::filesystem::temp_directory_path() / ("bad_snapshots_" + std::to_string(getpid()) + ".csv")).string();
+  {
+    std::ofstream(path) << "t_s,phase\n1,x\n";
+  }
+  CHECK_THROWS_AS(readSnapshots(path), InputError);
+  {
+    SnapshotFileWriter w(path);
+    render::Snapshot s;
+    s.phase = "window";
+    w.snapshot(s);
+  }
+  {
+    std::ofstream(path, std::ios::app) << "1,window,nan,0,0,1,0,0,0,0,0,0,0,0,0,0,180,0,0,0\n";
+  }
+  try {
+    readSnapshots(path);
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(e.where().line == 4);
+    CHECK(std::string(e.what()).find("x_m") != std::string::npos);
+  }
+  std::filesystem::remove(path);
+  CHECK_THROWS_AS(readSnapshots(path), InputError);  // missing
+}
