@@ -4,6 +4,7 @@
 #include <GL/glext.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 #include <vector>
 
@@ -88,6 +89,18 @@ void main() {
   c += kSunColor * 0.30 * g * g * g * g;  // the sun's glint
   float haze = 1.0 - exp(-t / 14000.0);
   frag = vec4(mix(c, kHorizon, haze), 1.0);
+}
+)";
+
+// The background drawn at half resolution, stretched over the view with bilinear filtering: the
+// sky and the sea vary slowly across pixels, and at full resolution this pass was a third of a
+// 1280x720 frame under llvmpipe (measured: 10.7 of 31.4 ms with 4x MSAA).
+const char* kStretchFragment = R"(#version 330 core
+uniform sampler2D u_image;
+uniform vec4 u_viewport;     // GL x, y, width, height of the view, px
+out vec4 frag;
+void main() {
+  frag = vec4(texture(u_image, (gl_FragCoord.xy - u_viewport.xy) / u_viewport.zw).rgb, 1.0);
 }
 )";
 
@@ -251,6 +264,9 @@ CanopyLook canopyLook(CanopyKind kind) {
 
 struct SceneRenderer::Impl {
   ShaderProgram background{"background", kBackgroundVertex, kBackgroundFragment};
+  ShaderProgram stretch{"stretch", kBackgroundVertex, kStretchFragment};
+  GLuint bg_fbo = 0, bg_texture = 0;  // the half-resolution background target
+  int bg_width = 0, bg_height = 0;
   ShaderProgram lit{"lit", kLitVertex, kLitFragment};
   ShaderProgram line{"line", kLineVertex, kLineFragment};
   StaticMesh capsule, box;
@@ -284,6 +300,30 @@ struct SceneRenderer::Impl {
     glDeleteVertexArrays(1, &empty_vao);
     glDeleteBuffers(1, &line_vbo);
     glDeleteVertexArrays(1, &line_vao);
+    if (bg_fbo) glDeleteFramebuffers(1, &bg_fbo);
+    if (bg_texture) glDeleteTextures(1, &bg_texture);
+  }
+
+  // The background target for a view of w x h px, (re)made when the size changes.
+  void backgroundTarget(int w, int h) {
+    if (bg_fbo && w == bg_width && h == bg_height) return;
+    if (bg_fbo) glDeleteFramebuffers(1, &bg_fbo);
+    if (bg_texture) glDeleteTextures(1, &bg_texture);
+    bg_width = w;
+    bg_height = h;
+    glGenTextures(1, &bg_texture);
+    glBindTexture(GL_TEXTURE_2D, bg_texture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glGenFramebuffers(1, &bg_fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, bg_fbo);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, bg_texture, 0);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw std::runtime_error("render: the background framebuffer is incomplete");
+    }
   }
 
   // Appends a camera-facing ribbon `width_px` wide along eye-relative points `p`.
@@ -335,7 +375,15 @@ void SceneRenderer::draw(const Snapshot& snapshot, const CameraPose& camera, int
   const double tan_half = std::tan(0.5 * camera.fov_y_rad);
   const double pixel_angle = 2.0 * tan_half / std::max(1, view_height);
 
-  // Background: sky and sea by ray.
+  // Background: sky and sea by ray, at half resolution into its own target, then stretched over the
+  // view in the frame's framebuffer (whatever the caller bound: the MSAA target or the OSMesa buffer).
+  GLint frame_fbo = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &frame_fbo);
+  const int bg_w = std::max(1, (view_width + 1) / 2), bg_h = std::max(1, (view_height + 1) / 2);
+  im.backgroundTarget(bg_w, bg_h);
+  glBindFramebuffer(GL_FRAMEBUFFER, im.bg_fbo);
+  glDisable(GL_SCISSOR_TEST);
+  glViewport(0, 0, bg_w, bg_h);
   glDisable(GL_DEPTH_TEST);
   glDepthMask(GL_FALSE);
   glDisable(GL_CULL_FACE);
@@ -349,13 +397,12 @@ void SceneRenderer::draw(const Snapshot& snapshot, const CameraPose& camera, int
     im.background.setVec3("u_up", static_cast<float>(up.x()), static_cast<float>(up.y()), static_cast<float>(up.z()));
     im.background.setVec3("u_forward", static_cast<float>(forward.x()), static_cast<float>(forward.y()),
                           static_cast<float>(forward.z()));
-    im.background.setVec4("u_viewport", static_cast<float>(gl_x), static_cast<float>(gl_y),
-                          static_cast<float>(view_width), static_cast<float>(view_height));
+    im.background.setVec4("u_viewport", 0.0f, 0.0f, static_cast<float>(bg_w), static_cast<float>(bg_h));
     constexpr double kPeriod = 1000.0;  // m, common period of the waves (shader's kWaveK)
     const auto wrap = [&](double v) { return v - kPeriod * std::floor(v / kPeriod); };
     im.background.setVec2("u_eye_xy", static_cast<float>(wrap(eye.x())), static_cast<float>(wrap(eye.y())));
     im.background.setFloat("u_eye_z", static_cast<float>(eye.z()));
-    im.background.setFloat("u_pixel_angle", static_cast<float>(pixel_angle));
+    im.background.setFloat("u_pixel_angle", static_cast<float>(2.0 * tan_half / bg_h));
     im.background.setVec3("u_sun", sun);
     // Deep-water waves travel: phase = -omega t, omega = sqrt(g k), wrapped in double.
     const double kx[4][2] = {{7, 3}, {-5, 12}, {23, -17}, {41, 44}};
@@ -368,6 +415,17 @@ void SceneRenderer::draw(const Snapshot& snapshot, const CameraPose& camera, int
     im.background.setVec4("u_wave_phase", phase[0], phase[1], phase[2], phase[3]);
   }
   glBindVertexArray(im.empty_vao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(frame_fbo));
+  glViewport(gl_x, gl_y, view_width, view_height);
+  glScissor(gl_x, gl_y, view_width, view_height);
+  glEnable(GL_SCISSOR_TEST);
+  im.stretch.use();
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, im.bg_texture);
+  im.stretch.setInt("u_image", 0);
+  im.stretch.setVec4("u_viewport", static_cast<float>(gl_x), static_cast<float>(gl_y), static_cast<float>(view_width),
+                     static_cast<float>(view_height));
   glDrawArrays(GL_TRIANGLES, 0, 3);
 
   // Bodies: depth-tested; the capsule is closed (back faces culled), domes are open (not culled).

@@ -38,7 +38,9 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, int f
       "ffmpeg", "-nostdin", "-hide_banner", "-loglevel", "error", "-y",
       "-f", "rawvideo", "-pix_fmt", "rgba", "-s", std::to_string(width) + "x" + std::to_string(height),
       "-r", std::to_string(fps), "-i", "pipe:0",
-      "-c:v", "libx264", "-preset", "veryfast", "-crf", "20", "-pix_fmt", "yuv420p", "-movflags", "+faststart",
+      // ultrafast: x264 runs beside the renderer on the same 2 cores, and at veryfast it took 18 % of
+      // them (perf), leaving the render below real time; ultrafast at crf 20 is 2.4 MB per 10 s of 720p.
+      "-c:v", "libx264", "-preset", "ultrafast", "-crf", "20", "-pix_fmt", "yuv420p", "-movflags", "+faststart",
       output};
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));

@@ -142,6 +142,7 @@ VideoReport renderVideo(const std::vector<RecordedRun>& runs, const VideoJob& jo
   render::RendererAssets assets;
   assets.capsule_mesh_path = job.mesh_path;
   assets.font_path = job.font_path;
+  assets.msaa_samples = job.msaa;
   render::Renderer renderer(job.width, job.height, assets);
   render::CameraSpec camera;
   camera.mode = job.camera == "side" ? render::CameraMode::kSide

@@ -36,6 +36,7 @@ struct VideoJob {
   std::string camera = "chase";   // chase, side, wide
   double start_s = -1, end_s = -1;  // negative: around the release (see renderVideo)
   std::string mesh_path, font_path;
+  int msaa = 4;             // multisamples per pixel; 0 or 1: none (faster, jagged edges)
 };
 
 struct VideoReport {

@@ -9,6 +9,7 @@
 #include "cli/arguments.h"
 #include "cli/verbs.h"
 #include "cli/progress_bar.h"
+#include "cli/render_job.h"
 #include "mc/campaign.h"
 #include "scene/scenario_reader.h"
 #include "sim/benchmark.h"
@@ -81,6 +82,37 @@ int benchCampaign(const Arguments& a) {
   return 0;
 }
 
+// The rendering benchmark (issue 5): 10 s of a case around its release at 1280x720 and 30 fps,
+// drawn and encoded to a scratch MP4; drawing and encoding are timed apart. ffmpeg encodes in its own
+// process, so the encoding time here is what the renderer waits for the pipe.
+int benchRender(const std::string& path, int width, int height, int msaa) {
+  namespace fs = std::filesystem;
+  const Model model = buildModel(readScenario(path));
+  const RecordedRun run = flyForRender(model, 1, model.scene.title, 4);
+  VideoJob job;
+  job.width = width;
+  job.height = height;
+  job.fps = 30;
+  job.msaa = msaa;
+  job.mesh_path = meshPathFor(model.scene);
+  job.font_path = defaultFontPath();
+  job.start_s = std::max(0.0, run.label.release_time_s - 3.0);
+  job.end_s = job.start_s + 10.0 - 1.0 / job.fps;
+  job.out = (fs::temp_directory_path() / ("chutesim-bench-" + std::to_string(getpid()) + ".mp4")).string();
+  const auto start = std::chrono::steady_clock::now();
+  const VideoReport r = renderVideo({run}, job);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  fs::remove(job.out);
+  const double frames = static_cast<double>(r.frames);
+  std::printf("chutesim bench --render: %s, %ld frames of %dx%d, %dx MSAA (%.1f s of video at 30 fps)\n", path.c_str(),
+              r.frames, width, height, msaa, frames / 30);
+  std::printf("  drawing (render, read back)  %.1f frames/s, %.1f ms/frame\n", frames / r.render_s, 1e3 * r.render_s / frames);
+  std::printf("  encoding (waiting on ffmpeg) %.1f frames/s, %.1f ms/frame\n", frames / std::max(r.encode_s, 1e-9),
+              1e3 * r.encode_s / frames);
+  std::printf("  together                     %.1f frames/s: %.2f x real time\n", frames / wall, frames / wall / 30.0);
+  return 0;
+}
+
 }  // namespace
 
 int verbBench(const Args& args) {
@@ -89,12 +121,17 @@ int verbBench(const Args& args) {
       {"campaign", true, "SCENE: benchmark a Monte Carlo campaign of this scene instead"},
       {"cases", true, "with --campaign: cases (default 100)"},
       {"threads", true, "with --campaign: comma-separated thread counts to compare (default 1,2)"},
+      {"render", false, "benchmark rendering and encoding instead: 10 s of SCENE at 30 fps"},
+      {"width", true, "with --render: frame width (default 1280)"},
+      {"height", true, "with --render: frame height (default 720)"},
+      {"msaa", true, "with --render: antialiasing samples (default 4)"},
       {"help", false, "this text"},
   };
   const Arguments a(args, decls);
   if (a.has("help")) {
     std::cout << "usage: chutesim bench [SCENE] [--repeats N]\n"
-                 "       chutesim bench --campaign SCENE [--cases N] [--threads LIST]\n\n"
+                 "       chutesim bench --campaign SCENE [--cases N] [--threads LIST]\n"
+                 "       chutesim bench --render [SCENE] [--width W --height H]\n\n"
                  "Flies SCENE (default scenes/drogue_failure.xml) without recording and prints the cost per\n"
                  "physics step, the real-time factor, and the ratio to a bare Bullet world with the same\n"
                  "bodies. Build Release for meaningful figures.\n\n"
@@ -105,6 +142,11 @@ int verbBench(const Args& args) {
     return 0;
   }
   if (a.has("campaign")) return benchCampaign(a);
+  if (a.has("render")) {
+    return benchRender(a.positional().empty() ? "scenes/drogue_failure.xml" : a.positional()[0],
+                       static_cast<int>(a.unsignedValue("width", 1280)), static_cast<int>(a.unsignedValue("height", 720)),
+                       static_cast<int>(a.unsignedValue("msaa", 4)));
+  }
   if (a.positional().size() > 1) throw UsageError{"takes at most one SCENE"};
   const std::string path = a.positional().empty() ? "scenes/drogue_failure.xml" : a.positional()[0];
   const Model model = buildModel(readScenario(path));

@@ -64,6 +64,7 @@ int verbRender(const Args& args) {
       {"width", true, "frame width in pixels, even (default 1280)"},
       {"height", true, "frame height in pixels, even (default 720)"},
       {"fps", true, "frames per second (default 30)"},
+      {"msaa", true, "antialiasing samples per pixel, 0 (none, about twice as fast) to 8 (default 4)"},
       {"camera", true, "chase (follows the capsule), side (a fixed side view) or wide (the whole cluster); default chase"},
       {"start", true, "first frame's time in s (default: 4 s before the window opens)"},
       {"end", true, "last frame's time in s (default: 12 s after the release)"},
@@ -73,7 +74,7 @@ int verbRender(const Args& args) {
   if (a.has("help")) {
     std::cout << "usage: chutesim render SCENE [--case N] [--seed S] [--strategy S] --out FILE.mp4\n"
                  "                       [--width W --height H --fps F] [--frames DIR] [--camera chase|side|wide]\n"
-                 "                       [--start S] [--end S]\n"
+                 "                       [--start S] [--end S] [--msaa N]\n"
                  "       chutesim render --compare SCENE --case N --strategies A,B --out FILE.mp4 ...\n"
                  "       chutesim render --from RUN_DIR --out FILE.mp4 ...\n\n"
                  "Renders a case offscreen (OSMesa, no GPU) and encodes it with ffmpeg: the capsule, canopies\n"
@@ -92,6 +93,7 @@ int verbRender(const Args& args) {
   job.height = dimension(a, "height", 720, 16, 4320);
   if (job.width % 2 || job.height % 2) throw UsageError{"--width and --height must be even (H.264 4:2:0)"};
   job.fps = dimension(a, "fps", 30, 1, 240);
+  job.msaa = dimension(a, "msaa", 4, 0, 8);
   job.camera = a.value("camera").value_or("chase");
   if (job.camera != "chase" && job.camera != "side" && job.camera != "wide") {
     throw UsageError{"--camera must be chase, side or wide, got '" + job.camera + "'"};
