@@ -33,17 +33,7 @@ double secondsSince(std::chrono::steady_clock::time_point t) {
 std::map<std::string, std::string> summaryFields(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + path);
-  std::map<std::string, std::string> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    const size_t open = line.find('"');
-    const size_t colon = line.find("\": ");
-    if (open == std::string::npos || colon == std::string::npos || open > colon) continue;
-    std::string value = line.substr(colon + 3);
-    if (!value.empty() && value.back() == ',') value.pop_back();
-    out[line.substr(open + 1, colon - open - 1)] = value;
-  }
-  return out;
+  return jsonLineFields(in);
 }
 
 double numberField(const std::map<std::string, std::string>& f, const std::string& key, const std::string& path) {

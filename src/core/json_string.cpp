@@ -54,4 +54,18 @@ std::string jsonUnquoted(const std::string& literal) {
   return out;
 }
 
+std::map<std::string, std::string> jsonLineFields(std::istream& in) {
+  std::map<std::string, std::string> fields;
+  std::string line;
+  while (std::getline(in, line)) {
+    const size_t open = line.find('"');
+    const size_t colon = line.find("\": ");
+    if (open == std::string::npos || colon == std::string::npos || open > colon) continue;
+    std::string value = line.substr(colon + 3);
+    if (!value.empty() && value.back() == ',') value.pop_back();
+    fields.emplace(line.substr(open + 1, colon - open - 1), value);
+  }
+  return fields;
+}
+
 }  // namespace chutesim

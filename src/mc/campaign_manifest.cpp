@@ -51,16 +51,7 @@ void writeManifest(const CampaignManifest& m, const std::string& path) {
 CampaignManifest readManifest(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + path + " (not a campaign folder?)");
-  std::map<std::string, std::string> fields;
-  std::string line;
-  while (std::getline(in, line)) {
-    const size_t colon = line.find("\": ");
-    const size_t open = line.find('"');
-    if (colon == std::string::npos || open == std::string::npos || open > colon) continue;
-    std::string value = line.substr(colon + 3);
-    if (!value.empty() && value.back() == ',') value.pop_back();
-    fields[line.substr(open + 1, colon - open - 1)] = value;
-  }
+  std::map<std::string, std::string> fields = jsonLineFields(in);
   for (const char* key : {"scene", "seed", "cases", "strategies", "shard", "oracle_grid_s"}) {
     if (!fields.count(key)) throw std::runtime_error(path + ": no \"" + key + "\"");
   }
