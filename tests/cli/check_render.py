@@ -82,6 +82,21 @@ r2 = run("render", "--from", os.path.join(d, "run"), "--out", os.path.join(d, "l
 p = probe(os.path.join(d, "later.mp4")) if r2.returncode == 0 else {}
 check(r2.returncode == 0 and p.get("codec_name") == "h264", "render --from a recorded run: " + (r2.stderr.strip()[-200:] or str(p)))
 
+# A campaign's worst row rendered after the campaign (1280x720, the default span).
+d = fresh("worst")
+w = run("mc", campaign, "--cases", "1", "--strategies", "time,baseline", "--threads", "1", "--out", d, "--render-worst", "1")
+videos = sorted(os.listdir(os.path.join(d, "render"))) if os.path.isdir(os.path.join(d, "render")) else []
+p = probe(os.path.join(d, "render", videos[0])) if len(videos) == 1 else {}
+check(w.returncode == 0 and len(videos) == 1 and videos[0].startswith("case_0_")
+      and p.get("width") == "1280" and int(p.get("nb_read_frames", "0")) > 100,
+      f"mc --render-worst 1 renders the worst row: {videos} {p} " + w.stderr.strip()[-150:])
+with open(os.path.join(d, "cases.csv")) as f:
+    rows = [line.split(",") for line in f.read().splitlines()[1:]]
+header = open(os.path.join(d, "cases.csv")).readline().strip().split(",")
+im = header.index("min_alpha_total_deg")
+worst = min(rows, key=lambda r: float(r[im]))
+check(videos == [f"case_{worst[0]}_{worst[1]}.mp4"], f"it is the row of lowest min total AoA ({worst[0]} {worst[1]})")
+
 # Bad options are usage errors (exit 2), before anything is flown.
 for args, what in ((["render", scene, "--out", "x.mp4", "--width", "321"], "an odd width"),
                    (["render", scene, "--out", "x.mp4", "--camera", "top"], "an unknown camera"),
