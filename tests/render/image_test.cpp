@@ -34,7 +34,9 @@ TEST_CASE("PNG errors name the path") {
                        std::runtime_error);
   CHECK_THROWS_WITH_AS(readPng("/nonexistent-dir/y.png"), doctest::Contains("/nonexistent-dir/y.png"),
                        std::runtime_error);
-  CHECK_THROWS_AS(writePng(Image(), "/tmp/empty.png"), std::runtime_error);
+  const std::string empty = (std::filesystem::temp_directory_path() / "chutesim_empty.png").string();
+  CHECK_THROWS_AS(writePng(Image(), empty), std::runtime_error);  // an empty image is refused, nothing written
+  CHECK_FALSE(std::filesystem::exists(empty));
 }
 
 }  // namespace chutesim::render
