@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <stdexcept>
 
@@ -53,8 +54,7 @@ std::string meshPathFor(const ScenarioSpec& scene) {
   return scene.vehicle.mesh.empty() ? std::string(CHUTESIM_ASSETS_DIR) + "/mesh/capsule.obj" : scene.vehicle.mesh;
 }
 
-RecordedRun flyForRender(const Model& model, std::uint64_t seed, const std::string& title, int snapshot_every,
-                         const std::string& snapshots_csv) {
+RecordedRun flyForRender(const Model& model, std::uint64_t seed, const std::string& title, int snapshot_every) {
   RunOptions options;
   options.seed = seed;
   options.snapshot_every = snapshot_every;
@@ -64,22 +64,9 @@ RecordedRun flyForRender(const Model& model, std::uint64_t seed, const std::stri
     options.release_offset_s = oracle.best_offset_s;
   }
   SnapshotRecorder memory;
-  std::unique_ptr<SnapshotFileWriter> file;
-  struct Both : SnapshotSink {
-    SnapshotSink* a = nullptr;
-    SnapshotSink* b = nullptr;
-    void snapshot(const render::Snapshot& s) override {
-      a->snapshot(s);
-      if (b) b->snapshot(s);
-    }
-  } both;
-  both.a = &memory;
-  if (!snapshots_csv.empty()) {
-    file = std::make_unique<SnapshotFileWriter>(snapshots_csv);
-    both.b = file.get();
-  }
-  options.snapshots = &both;
+  options.snapshots = &memory;
   const CaseResult r = Simulation(model, options).run();
+  if (r.outcome != Outcome::kCompleted) std::cerr << "render: " << title << ": " << r.diagnostic << "; rendered up to there\n";
   RecordedRun out;
   out.snapshots = memory.all();
   out.label.strategy = model.scene.release.strategy;

@@ -17,9 +17,9 @@ struct RecordedRun {
 };
 
 // Flies `model` (its release strategy; the oracle as its best release) with snapshots every
-// `snapshot_every` ticks; `snapshots_csv` (optional) also gets them written.
-RecordedRun flyForRender(const Model& model, std::uint64_t seed, const std::string& title, int snapshot_every,
-                         const std::string& snapshots_csv = "");
+// `snapshot_every` ticks. A case that fails numerically is rendered up to its fault, which is said
+// on stderr.
+RecordedRun flyForRender(const Model& model, std::uint64_t seed, const std::string& title, int snapshot_every);
 // A run folder written by `chutesim run --snapshots`: snapshots.csv, summary.json, events.csv.
 RecordedRun loadRecordedRun(const std::string& dir);
 

@@ -43,6 +43,8 @@ PrincipalAxes principalAxes(const Mat3& inertia) {
 // prediction of unconstrained motion, which applies a zero damping (a factor pow(1, h) = 1) and
 // writes a predicted transform that only continuous collision detection and motion states read,
 // neither used here, and that integrateTransforms() overwrites. Results are bit-identical.
+// Risers that collide with the capsule must bring collision detection back for their shapes, and
+// then the world copy of a shared ride must be checked again: contact manifolds carry state.
 class RiserWorld final : public btDiscreteDynamicsWorld {
  public:
   using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
