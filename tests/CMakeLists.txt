@@ -1,7 +1,7 @@
 chutesim_test(core    LIBS chutesim_core)
 chutesim_test(aero    LIBS chutesim_aero chutesim_core)
 chutesim_test(scene   LIBS chutesim_scene chutesim_aero chutesim_core)
-chutesim_test(physics LIBS chutesim_physics chutesim_core PkgConfig::BULLET)
+chutesim_test(physics LIBS chutesim_physics chutesim_scene chutesim_core PkgConfig::BULLET)
 chutesim_test(sdr     LIBS chutesim_sdr chutesim_core)
 chutesim_test(nav     LIBS chutesim_nav chutesim_aero chutesim_sdr chutesim_core)
 chutesim_test(mc      LIBS chutesim_mc chutesim_sim chutesim_scene chutesim_aero chutesim_core)
