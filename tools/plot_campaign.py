@@ -23,9 +23,6 @@ from scipy.stats import gaussian_kde  # noqa: E402
 
 COLOURS = {"time": "#7f7f7f", "baseline": "#d62728", "modified": "#ff7f0e", "predictor": "#1f77b4",
            "oracle": "#2ca02c"}
-RESULT_COLUMNS = {"outcome", "release_reason", "window_open_time_s", "release_command_time_s", "release_time_s",
-                  "min_alpha_total_deg", "apex_forward", "alpha_at_bag_extraction_deg",
-                  "beta_at_bag_extraction_deg", "energy_at_release_J", "free_flight_s", "wall_time_s"}
 DPI = 110
 
 

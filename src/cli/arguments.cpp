@@ -64,4 +64,22 @@ std::string optionsHelp(const std::vector<OptionDecl>& decls) {
   return out;
 }
 
+std::vector<std::string> commaList(const std::string& text) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = text.find(',', start);
+    out.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) return out;
+    start = comma + 1;
+  }
+}
+
+void requireStrategyName(const std::string& name, const std::string& option) {
+  for (const char* known : {"time", "baseline", "modified", "predictor", "oracle"}) {
+    if (name == known) return;
+  }
+  throw UsageError{option + ": unknown strategy '" + name + "' (time, baseline, modified, predictor, oracle)"};
+}
+
 }  // namespace chutesim::cli

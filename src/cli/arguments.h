@@ -35,4 +35,9 @@ struct UsageError {
 
 std::string optionsHelp(const std::vector<OptionDecl>& decls);
 
+// The items of a comma-separated option value ("a,b" -> {"a", "b"}; "" -> {""}).
+std::vector<std::string> commaList(const std::string& text);
+// A release strategy name (time, baseline, modified, predictor, oracle); UsageError naming `option`.
+void requireStrategyName(const std::string& name, const std::string& option);
+
 }  // namespace chutesim::cli

@@ -54,10 +54,9 @@ std::string meshPathFor(const ScenarioSpec& scene) {
   return scene.vehicle.mesh.empty() ? std::string(CHUTESIM_ASSETS_DIR) + "/mesh/capsule.obj" : scene.vehicle.mesh;
 }
 
-RecordedRun flyForRender(const Model& model, std::uint64_t seed, const std::string& title, int snapshot_every) {
+RecordedRun flyForRender(const Model& model, std::uint64_t seed, const std::string& title) {
   RunOptions options;
   options.seed = seed;
-  options.snapshot_every = snapshot_every;
   if (model.scene.release.strategy == "oracle") {
     const OracleResult oracle = runOracle(model, seed, model.scene.release.oracle_grid_s);
     if (oracle.best < 0) throw std::runtime_error("oracle: no trial completed");
@@ -68,7 +67,7 @@ RecordedRun flyForRender(const Model& model, std::uint64_t seed, const std::stri
   const CaseResult r = Simulation(model, options).run();
   if (r.outcome != Outcome::kCompleted) std::cerr << "render: " << title << ": " << r.diagnostic << "; rendered up to there\n";
   RecordedRun out;
-  out.snapshots = memory.all();
+  out.snapshots = memory.take();
   out.label.strategy = model.scene.release.strategy;
   out.label.title = title;
   out.label.release_time_s = r.release_time_s;
@@ -102,11 +101,13 @@ RecordedRun loadRecordedRun(const std::string& dir) {
 VideoReport renderVideo(const std::vector<RecordedRun>& runs, const VideoJob& job) {
   if (runs.empty() || runs.size() > 2) throw std::invalid_argument("renderVideo: one or two runs");
   VideoReport report;
+  for (const RecordedRun& r : runs) {
+    if (r.snapshots.empty()) throw std::runtime_error("a run without snapshots");
+  }
   // The common clock: by default from 4 s before the first window to 12 s after the last release.
   double first = runs.front().snapshots.front().t_s, last = runs.front().snapshots.back().t_s;
   double from = 1e300, to = -1e300;
   for (const RecordedRun& r : runs) {
-    if (r.snapshots.empty()) throw std::runtime_error("a run without snapshots");
     first = std::max(first, r.snapshots.front().t_s);
     last = std::min(last, r.snapshots.back().t_s);
     from = std::min(from, r.label.window_open_time_s >= 0 ? r.label.window_open_time_s - 4.0 : r.snapshots.front().t_s);
@@ -139,12 +140,7 @@ VideoReport renderVideo(const std::vector<RecordedRun>& runs, const VideoJob& jo
       const std::vector<render::Snapshot>& s = runs[static_cast<size_t>(i)].snapshots;
       size_t& j = at[static_cast<size_t>(i)];
       while (j + 1 < s.size() && s[j + 1].t_s <= t + 1e-9) ++j;
-      render::Viewport view;
-      view.x = i * job.width / n;
-      view.y = 0;
-      view.width = (i + 1) * job.width / n - view.x;
-      view.height = job.height;
-      renderer.drawView(s[j], runs[static_cast<size_t>(i)].label, camera, view);
+      renderer.drawView(s[j], runs[static_cast<size_t>(i)].label, camera, n == 1 ? renderer.fullFrame() : renderer.half(i));
     }
     const render::Image& image = renderer.endFrame();
     report.render_s += secondsSince(start);

@@ -22,9 +22,7 @@ double number(const Arguments& args, const std::string& name) {
 
 void applyRunOverrides(const Arguments& args, ScenarioSpec& scene) {
   if (const auto s = args.value("strategy")) {
-    if (*s != "time" && *s != "baseline" && *s != "modified" && *s != "predictor" && *s != "oracle") {
-      throw UsageError{"--strategy must be time, baseline, modified, predictor or oracle, got '" + *s + "'"};
-    }
+    requireStrategyName(*s, "--strategy");
     scene.release.strategy = *s;
   }
   if (args.has("rate")) {

@@ -19,10 +19,7 @@ namespace {
 
 std::vector<int> threadList(const std::string& text) {
   std::vector<int> out;
-  size_t start = 0;
-  while (start <= text.size()) {
-    const size_t comma = text.find(',', start);
-    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+  for (const std::string& item : commaList(text)) {
     int t = 0;
     try {
       t = std::stoi(item);
@@ -31,8 +28,6 @@ std::vector<int> threadList(const std::string& text) {
     }
     if (t < 1 || t > 256) throw UsageError{"--threads wants a list of counts 1 to 256, e.g. 1,2; got '" + text + "'"};
     out.push_back(t);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
   }
   return out;
 }
@@ -65,7 +60,7 @@ int benchCampaign(const Arguments& a) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     bar.finish();
     fs::remove_all(o.out_dir);
-    if (first_wall == 0) first_wall = wall * threads.front();
+    if (first_wall == 0) first_wall = wall;
     const double us_per_step = 1e6 * wall * t / static_cast<double>(r.steps_flown);
     std::printf("  %d thread%s: %.1f s wall, %.2f cases/s, %.2f rows/s; %.3g steps flown (straight runs: %.3g, "
                 "shared ride x%.2f); %.2f us/step per thread = %.2f x bare; 3000 cases: %.1f min\n",
@@ -75,7 +70,7 @@ int benchCampaign(const Arguments& a) {
                 static_cast<double>(r.steps_straight) / static_cast<double>(r.steps_flown), us_per_step,
                 us_per_step / bare.bare_us_per_step, 3000.0 / (static_cast<double>(o.cases) / wall) / 60.0);
     if (t != threads.front()) {
-      std::printf("  speed-up %d -> %d threads: %.2f\n", threads.front(), t, first_wall / threads.front() / wall);
+      std::printf("  speed-up %d -> %d threads: %.2f\n", threads.front(), t, first_wall / wall);
     }
     if (r.failures > 0) std::printf("  (%ld rows failed)\n", r.failures);
   }
@@ -88,7 +83,7 @@ int benchCampaign(const Arguments& a) {
 int benchRender(const std::string& path, int width, int height, int msaa) {
   namespace fs = std::filesystem;
   const Model model = buildModel(readScenario(path));
-  const RecordedRun run = flyForRender(model, 1, model.scene.title, 4);
+  const RecordedRun run = flyForRender(model, 1, model.scene.title);
   VideoJob job;
   job.width = width;
   job.height = height;

@@ -24,19 +24,12 @@ namespace {
 
 std::vector<std::string> strategyList(const std::string& text) {
   std::vector<std::string> out;
-  size_t start = 0;
-  while (start <= text.size()) {
-    const size_t comma = text.find(',', start);
-    const std::string s = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    if (s != "time" && s != "baseline" && s != "modified" && s != "predictor" && s != "oracle") {
-      throw UsageError{"--strategies: unknown strategy '" + s + "' (time, baseline, modified, predictor, oracle)"};
-    }
+  for (const std::string& s : commaList(text)) {
+    requireStrategyName(s, "--strategies");
     for (const std::string& seen : out) {
       if (seen == s) throw UsageError{"--strategies: '" + s + "' twice"};
     }
     out.push_back(s);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
   }
   return out;
 }
@@ -128,7 +121,7 @@ int verbMc(const Args& args) {
       job.mesh_path = meshPathFor(model.scene);
       job.font_path = defaultFontPath();
       const std::vector<RecordedRun> runs = {
-          flyForRender(model, mc::caseSeed(o.seed, static_cast<std::uint64_t>(m.case_index)), title, 4)};
+          flyForRender(model, mc::caseSeed(o.seed, static_cast<std::uint64_t>(m.case_index)), title)};
       const VideoReport r = renderVideo(runs, job);
       std::cout << "rendered case " << m.case_index << " " << m.strategy << " (min total AoA "
                 << formatNumber(std::round(m.min_alpha_total_deg * 10) / 10) << " deg): " << job.out << ", " << r.frames

@@ -62,8 +62,10 @@ int verbMerge(const Args& args) {
     if (c.empty()) throw std::runtime_error(dir + "/cases.csv is empty");
     if (header.empty()) header = c[0];
     if (c[0] != header) throw std::runtime_error(dir + "/cases.csv: its header differs from the first shard's");
+    const size_t width = mc::splitCsv(header).size();
     for (size_t i = 1; i < c.size(); ++i) {
       const std::vector<std::string> f = mc::splitCsv(c[i]);
+      if (f.size() != width) continue;  // a row torn by an interrupted shard: a gap
       const std::pair<long, std::string> key{std::stol(f.at(0)), f.at(1)};
       if (std::find(strategies.begin(), strategies.end(), key.second) == strategies.end()) strategies.push_back(key.second);
       if (!rows.emplace(key, c[i]).second) {

@@ -2,7 +2,6 @@
 //                 [--frames DIR] [--camera chase|side|wide] [--start S] [--end S]
 // chutesim render --compare SCENE --case N --strategies A,B --out FILE.mp4 ...
 // chutesim render --from RUN_DIR --out FILE.mp4 ...
-#include <filesystem>
 #include <iostream>
 
 #include "cli/arguments.h"
@@ -16,8 +15,6 @@
 
 namespace chutesim::cli {
 namespace {
-
-namespace fs = std::filesystem;
 
 
 int dimension(const Arguments& a, const std::string& name, int fallback, int lo, int hi) {
@@ -42,11 +39,10 @@ double seconds(const Arguments& a, const std::string& name) {
 }
 
 std::vector<std::string> twoStrategies(const std::string& text) {
-  const size_t comma = text.find(',');
-  if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos) {
-    throw UsageError{"--strategies wants two strategies A,B, got '" + text + "'"};
-  }
-  return {text.substr(0, comma), text.substr(comma + 1)};
+  const std::vector<std::string> two = commaList(text);
+  if (two.size() != 2) throw UsageError{"--strategies wants two strategies A,B, got '" + text + "'"};
+  for (const std::string& s : two) requireStrategyName(s, "--strategies");
+  return two;
 }
 
 }  // namespace
@@ -131,15 +127,10 @@ int verbRender(const Args& args) {
     if (strategies.empty()) strategies.push_back(scene.release.strategy);
     const Model model = buildModel(scene);
     for (const std::string& s : strategies) {
-      if (s != "time" && s != "baseline" && s != "modified" && s != "predictor" && s != "oracle") {
-        throw UsageError{"unknown strategy '" + s + "' (time, baseline, modified, predictor, oracle)"};
-      }
-    }
-    for (const std::string& s : strategies) {
       Model flown = model;
       flown.scene.release.strategy = s;
       std::cout << "render: flying " << title << " with " << s << "\n";
-      runs.push_back(flyForRender(flown, seed, title, 4));
+      runs.push_back(flyForRender(flown, seed, title));
     }
   }
   const VideoReport r = renderVideo(runs, job);

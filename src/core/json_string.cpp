@@ -43,7 +43,7 @@ std::string jsonUnquoted(const std::string& literal) {
       case 't': out += '\t'; break;
       case 'u': {
         // Only the control characters jsonQuoted() writes: \u00XX.
-        if (i + 4 >= end + 1 || literal.compare(i + 1, 2, "00") != 0) throw std::invalid_argument("unsupported escape in " + literal);
+        if (i + 4 >= end || literal.compare(i + 1, 2, "00") != 0) throw std::invalid_argument("unsupported escape in " + literal);
         out += static_cast<char>(std::stoi(literal.substr(i + 3, 2), nullptr, 16));
         i += 4;
         break;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -161,6 +162,10 @@ CampaignReport runCampaign(const ScenarioSpec& nominal, const CampaignOptions& o
         steps_straight = flown.steps_straight;
       } catch (const std::exception& e) {
         // A dispersed case that cannot be built (e.g. a negative mass drawn) fails; the campaign goes on.
+        // Its row keeps the header's width: the values not drawn are NaN.
+        for (size_t d = drawn.size(); d < nominal.dispersions.size(); ++d) {
+          drawn.push_back(DrawnValue{nominal.dispersions[d].path, std::numeric_limits<double>::quiet_NaN()});
+        }
         for (const std::string& s : pending) {
           Finished f;
           f.case_index = case_index;

@@ -10,7 +10,6 @@ void PeakTracker::add(double value) {
   if (!m_has_prev) {
     m_has_prev = true;
     m_prev = value;
-    m_current = value;
     return;
   }
   // Sign of the difference by comparison (no subtraction, so no overflow); equal samples keep the
@@ -28,13 +27,12 @@ void PeakTracker::add(double value) {
     m_trend = step_sign;
   }
   m_prev = value;
-  m_current = value;
 }
 
 double PeakTracker::percent() const {
   // 100 (current - trough) / (peak - trough) from the most recent peak and trough; -1 unknown.
   if (!m_has_peak || !m_has_trough || !(m_peak > m_trough)) return -1.0;
-  return 100.0 * (m_current - m_trough) / (m_peak - m_trough);
+  return 100.0 * (m_prev - m_trough) / (m_peak - m_trough);  // m_prev is the latest sample
 }
 
 }  // namespace chutesim::sdr

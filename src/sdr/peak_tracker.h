@@ -20,7 +20,7 @@ class PeakTracker {
 
  private:
   bool m_has_prev = false, m_has_peak = false, m_has_trough = false;
-  double m_prev = 0, m_peak = 0, m_trough = 0, m_current = 0;
+  double m_prev = 0, m_peak = 0, m_trough = 0;  // m_prev: the latest sample
   int m_trend = 0;  // sign of the last nonzero difference
 };
 

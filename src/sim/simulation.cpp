@@ -153,7 +153,6 @@ Simulation Simulation::branchScheduled(double release_offset_s, bool end_at_main
   requireBranchPoint();
   Simulation b(*this);
   b.m_slots.clear();
-  b.m_last_nav = sdr::NavState{};
   b.m_options.release_offset_s = release_offset_s;
   b.m_options.end_at_main_inflation = end_at_main_inflation;
   b.m_result.strategy = "scheduled";
@@ -405,6 +404,9 @@ void Simulation::runFlightSoftware() {
     commandRelease(sdr::ReleaseReason::kForcedAtClose);
   }
   if (m_result.release_command_time_s >= 0) return;
+  // Navigation on every frame, imposed release or not, so the recorder (and the predictor
+  // benchmark that reads it) sees what the flight software would.
+  if (frame) m_last_nav = navigatedState();
   if (imposed) {
     if (m_window_open_tick >= 0 && m_tick >= m_window_open_tick + ticksFor(m_options.release_offset_s, m_h)) {
       commandRelease(sdr::ReleaseReason::kNone);
@@ -412,24 +414,7 @@ void Simulation::runFlightSoftware() {
     return;
   }
   if (!frame || m_slots.empty()) return;
-
-  // Navigation: the truth seen as the flight software sees it.
-  const BodyState st = m_world->body(m_capsule);
-  NavTruth truth;
-  truth.t_s = time();
-  truth.position_m = st.position_m;
-  truth.velocity_mps = st.velocity_mps;
-  truth.attitude = st.orientation;
-  truth.rates_body_radps = m_sample.rates_body_radps;
-  truth.air_motion_mps = m_sample.wind_mean_mps + m_gust;
-  truth.density_kgpm3 = m_sample.density_kgpm3;
-  sdr::NavState nav = m_navigation.navigate(truth);
-  if (m_window_open_tick >= 0) {
-    nav.window.open = true;
-    nav.window.time_since_open_s = static_cast<double>(m_tick - m_window_open_tick) * m_h;
-    nav.window.time_to_close_s = static_cast<double>(m_window_close_tick - m_tick) * m_h;
-  }
-  m_last_nav = nav;
+  const sdr::NavState& nav = m_last_nav;
   for (FlightSoftwareSlot& slot : m_slots) {
     const sdr::Decision d = slot.strategy->step(nav);
     slot.last_decision = d;
@@ -446,6 +431,26 @@ void Simulation::runFlightSoftware() {
     // A ride stops before its window opens, so only a straight run (one slot) gets here with it open.
     if (d.release && nav.window.open) commandRelease(d.reason);
   }
+}
+
+// The truth seen as the flight software sees it, with the window's status.
+sdr::NavState Simulation::navigatedState() const {
+  const BodyState st = m_world->body(m_capsule);
+  NavTruth truth;
+  truth.t_s = time();
+  truth.position_m = st.position_m;
+  truth.velocity_mps = st.velocity_mps;
+  truth.attitude = st.orientation;
+  truth.rates_body_radps = m_sample.rates_body_radps;
+  truth.air_motion_mps = m_sample.wind_mean_mps + m_gust;
+  truth.density_kgpm3 = m_sample.density_kgpm3;
+  sdr::NavState nav = m_navigation.navigate(truth);
+  if (m_window_open_tick >= 0) {
+    nav.window.open = true;
+    nav.window.time_since_open_s = static_cast<double>(m_tick - m_window_open_tick) * m_h;
+    nav.window.time_to_close_s = static_cast<double>(m_window_close_tick - m_tick) * m_h;
+  }
+  return nav;
 }
 
 void Simulation::applyForces() {

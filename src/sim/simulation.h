@@ -95,6 +95,7 @@ class Simulation {
   void adoptFlightSoftware();
   void countFrames();
   bool windowOpeningDue() const;
+  sdr::NavState navigatedState() const;
   void buildCanopies();
   void sampleCapsule();
   void runSequence();

@@ -43,7 +43,7 @@ std::string header(const render::Snapshot& s) {
 
 void add(std::string& line, double v) {
   line += ',';
-  line += formatNumber(v);
+  appendNumber(line, v);
 }
 
 void add(std::string& line, const Vec3& v) {
@@ -72,7 +72,7 @@ SnapshotFileWriter::SnapshotFileWriter(const std::string& path) : m_out(path, st
 void SnapshotFileWriter::snapshot(const render::Snapshot& s) {
   if (m_rows == 0) m_out << kMagic << '\n' << header(s) << '\n';
   m_line.clear();
-  m_line += formatNumber(s.t_s);
+  appendNumber(m_line, s.t_s);
   m_line += ',';
   m_line += s.phase;
   add(m_line, s.capsule_position_m);

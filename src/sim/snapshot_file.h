@@ -32,6 +32,7 @@ class SnapshotRecorder : public SnapshotSink {
  public:
   void snapshot(const render::Snapshot& s) override { m_all.push_back(s); }
   const std::vector<render::Snapshot>& all() const { return m_all; }
+  std::vector<render::Snapshot> take() { return std::move(m_all); }
 
  private:
   std::vector<render::Snapshot> m_all;

@@ -25,5 +25,6 @@ TEST_CASE("json strings: what is not a literal jsonQuoted writes is refused") {
   CHECK_THROWS_AS(jsonUnquoted("\"open"), std::invalid_argument);
   CHECK_THROWS_AS(jsonUnquoted("\"ends in \\\""), std::invalid_argument);
   CHECK_THROWS_AS(jsonUnquoted("\"\\u12\""), std::invalid_argument);
+  CHECK_THROWS_AS(jsonUnquoted("\"\\u00A\""), std::invalid_argument);  // three digits: the quote is no digit
   CHECK_THROWS_AS(jsonUnquoted("\"\\u0100\""), std::invalid_argument);
 }
