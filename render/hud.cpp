@@ -254,6 +254,16 @@ void drawReleaseChips(Painter& p, const Snapshot& s, const RunLabel& label, int 
     y -= chip_h + 0.4f * pad;
   };
   const double t = s.t_s;
+  // Riser contact (issue 7): the zones of the capsule a riser has pressed on so far.
+  if (!s.contact_zones.empty()) {
+    std::string zones;
+    for (const std::string& z : s.contact_zones) {
+      std::string name = z;
+      std::replace(name.begin(), name.end(), '_', ' ');
+      zones += (zones.empty() ? "" : ", ") + name;
+    }
+    chip("RISER CONTACT  " + zones, Rgba{0.80f, 0.05f, 0.05f, 0.92f}, kText, FontStyle::kBold);
+  }
   const bool released = label.release_time_s >= 0 && t >= label.release_time_s;
   if (released) chip(format("RELEASE  %.2f s", label.release_time_s), Rgba{0.10f, 0.55f, 0.22f, 0.90f}, kText, FontStyle::kBold);
   if (label.window_open_time_s >= 0) {

@@ -12,6 +12,7 @@ Vec3 riserTensionColor(double tension_N) {
 }
 
 Vec3 slackRiserColor() { return {0.62, 0.62, 0.62}; }
+Vec3 riserContactColor() { return {1.0, 0.0, 0.0}; }
 
 std::vector<Vec3> riserPolyline(const RiserSnapshot& riser, int segments) {
   const Vec3 a = riser.end_a_m, b = riser.end_b_m;

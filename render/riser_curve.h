@@ -13,6 +13,8 @@ constexpr double kRiserTensionFullScale_N = 150e3;  // red at and above this ten
 Vec3 riserTensionColor(double tension_N);
 // The colour of a slack riser.
 Vec3 slackRiserColor();
+// The colour of a riser line's segments that touch the capsule (issue 7): pure red, wider.
+Vec3 riserContactColor();
 
 // Points from end a to end b: the straight chord when taut (or when the rest length is not longer
 // than the chord); when slack, a parabola of the same arc length as the rest length, sagging

@@ -485,6 +485,18 @@ void SceneRenderer::draw(const Snapshot& snapshot, const CameraPose& camera, int
   }
   for (const auto& riser : snapshot.risers) {
     if (!riser.active || !parts.risers) continue;
+    if (riser.line_m.size() >= 2) {
+      // A riser line: each segment by its own tension, and red where it touches the capsule.
+      for (size_t j = 0; j + 1 < riser.line_m.size(); ++j) {
+        const Vec3 a = riser.line_m[j] - eye, b = riser.line_m[j + 1] - eye;
+        if ((b - a).squaredNorm() < 1e-12) continue;  // still in the bag
+        const bool touching = riser.touching[j] || riser.touching[j + 1];
+        const double tension = j < riser.segment_tension_N.size() ? riser.segment_tension_N[j] : 0.0;
+        const Vec3 colour = touching ? riserContactColor() : tension > 0 ? riserTensionColor(tension) : slackRiserColor();
+        im.ribbon({a, b}, colour, touching ? 1.6 * riser_px : riser_px, pixel_angle);
+      }
+      continue;
+    }
     std::vector<Vec3> points = riserPolyline(riser);
     for (auto& p : points) p -= eye;
     const bool slack = !riser.taut;

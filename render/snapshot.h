@@ -32,6 +32,11 @@ struct RiserSnapshot {
   double rest_length_m = 0;      // unstretched length: when |b - a| < it the riser is slack
   double tension_N = 0;
   bool taut = false;
+  // A riser line (issue 7): its points from end a to end b, the tension of each segment between
+  // them, and which points touch the capsule now; empty for a two-point riser.
+  std::vector<Vec3> line_m;
+  std::vector<double> segment_tension_N;
+  std::vector<unsigned char> touching;
 };
 
 struct Snapshot {
@@ -46,6 +51,7 @@ struct Snapshot {
   Vec3 rates_dps = Vec3::Zero();           // p, q, r body rates
   std::vector<CanopySnapshot> canopies;
   std::vector<RiserSnapshot> risers;
+  std::vector<std::string> contact_zones;  // zones of the capsule a riser has pressed on so far (loaded contact)
 };
 
 // What the run was and what has happened by a snapshot's time, for the HUD.

@@ -27,3 +27,13 @@ add_test(NAME render_cli
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_render.py
                  $<TARGET_FILE:chutesim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/render_work)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/render_work)
+
+# Riser-contact sweeps end to end: the files, threads, resume and bad options; and the sweep's
+# figures from synthetic folders (the plot script alone).
+add_test(NAME stress_cli
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_stress.py
+                 $<TARGET_FILE:chutesim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/stress_work)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/stress_work)
+add_test(NAME stress_plots
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_plot_stress.py ${CMAKE_CURRENT_BINARY_DIR}/plot_stress_work)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plot_stress_work)

@@ -38,8 +38,9 @@ if [ "$mode" = run ]; then
 else
   ctest --test-dir build --output-on-failure -j "$jobs"
   # The same suite with AddressSanitizer and UndefinedBehaviorSanitizer; any report aborts the test.
-  # -O1: the usual level for sanitizers, and it compiles in half the time of -O3.
+  # -O1: the usual level for sanitizers, and it compiles in half the time of -O3. stress_plots is
+  # left out there: it runs only the Python plot script, with no instrumented code.
   cmake -S . -B build-san -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O1 -DCHUTESIM_SANITIZE=address,undefined
   cmake --build build-san -j "$jobs"
-  LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp" ctest --test-dir build-san --output-on-failure -j "$jobs"
+  LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer/lsan.supp" ctest --test-dir build-san --output-on-failure -j "$jobs" -E stress_plots
 fi

@@ -27,6 +27,7 @@ Arguments::Arguments(const std::vector<std::string>& args, const std::vector<Opt
       m_options[name] = "";
       continue;
     }
+    if (m_options.count(name) && !decl->repeatable) throw UsageError{"option --" + name + " given twice"};
     if (inline_value) {
       m_options[name] = *inline_value;
     } else if (i + 1 < args.size()) {
@@ -34,6 +35,7 @@ Arguments::Arguments(const std::vector<std::string>& args, const std::vector<Opt
     } else {
       throw UsageError{"option --" + name + " needs a value"};
     }
+    m_repeated[name].push_back(m_options[name]);
   }
 }
 
@@ -41,6 +43,11 @@ std::optional<std::string> Arguments::value(const std::string& name) const {
   const auto it = m_options.find(name);
   if (it == m_options.end()) return std::nullopt;
   return it->second;
+}
+
+std::vector<std::string> Arguments::values(const std::string& name) const {
+  const auto it = m_repeated.find(name);
+  return it == m_repeated.end() ? std::vector<std::string>{} : it->second;
 }
 
 unsigned long long Arguments::unsignedValue(const std::string& name, unsigned long long fallback) const {

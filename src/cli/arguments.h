@@ -12,6 +12,7 @@ struct OptionDecl {
   std::string name;   // without the leading dashes
   bool takes_value = false;
   std::string help;
+  bool repeatable = false;  // may be given more than once (values()); else a repeat is an error
 };
 
 class Arguments {
@@ -19,13 +20,15 @@ class Arguments {
   // Throws UsageError for unknown options or a missing value.
   Arguments(const std::vector<std::string>& args, const std::vector<OptionDecl>& decls);
   bool has(const std::string& name) const { return m_options.count(name) > 0; }
-  std::optional<std::string> value(const std::string& name) const;
+  std::optional<std::string> value(const std::string& name) const;  // the last one given
+  std::vector<std::string> values(const std::string& name) const;   // every one, in order
   const std::vector<std::string>& positional() const { return m_positional; }
   // An unsigned integer option, or the fallback; UsageError if malformed.
   unsigned long long unsignedValue(const std::string& name, unsigned long long fallback) const;
 
  private:
   std::map<std::string, std::string> m_options;
+  std::map<std::string, std::vector<std::string>> m_repeated;
   std::vector<std::string> m_positional;
 };
 

@@ -1,5 +1,8 @@
 #include "cli/child_process.h"
 
+#include <cstdlib>
+#include <filesystem>
+
 #include <spawn.h>
 #include <sys/wait.h>
 
@@ -26,6 +29,11 @@ int runProgram(const std::vector<std::string>& argv) {
   }
   if (WIFSIGNALED(status)) throw std::runtime_error(argv[0] + " was killed by signal " + std::to_string(WTERMSIG(status)));
   return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+}
+
+std::string plotPython() {
+  if (const char* env = std::getenv("CHUTESIM_PYTHON")) return env;
+  return std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
 }
 
 }  // namespace chutesim::cli

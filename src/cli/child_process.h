@@ -10,4 +10,8 @@ namespace chutesim::cli {
 // code. Throws std::runtime_error when it cannot be started or is killed by a signal.
 int runProgram(const std::vector<std::string>& argv);
 
+// The interpreter for the plot scripts: Debian's, which has Debian's matplotlib and scipy (a
+// python3 earlier on PATH, such as a virtual environment, may not); CHUTESIM_PYTHON overrides.
+std::string plotPython();
+
 }  // namespace chutesim::cli

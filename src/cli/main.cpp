@@ -24,6 +24,7 @@ constexpr Verb kVerbs[] = {
     {"mc", chutesim::cli::verbMc, "fly a Monte Carlo campaign: dispersed cases x strategies, paired"},
     {"merge", chutesim::cli::verbMerge, "merge the folders of campaign shards, checking every case is there once"},
     {"render", chutesim::cli::verbRender, "render a case (or two strategies side by side) to an MP4 video, offscreen"},
+    {"stress", chutesim::cli::verbStress, "sweep attitudes and rates at an event with riser lines: where and how hard risers touch"},
     {"plot", chutesim::cli::verbPlot, "draw a campaign's figures and write its report.md"},
     {"predict", chutesim::cli::verbPredict, "run the numeric predictor once from a given state (checks a decision by hand)"},
     {"bench", chutesim::cli::verbBench, "measure the cost per physics step and the real-time factor"},

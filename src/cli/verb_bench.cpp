@@ -1,4 +1,5 @@
 // chutesim bench [SCENE] [--repeats N] | chutesim bench --campaign SCENE [--cases N] [--threads LIST]
+// | chutesim bench --stress SCENE [--repeats N] | chutesim bench --render [SCENE]
 #include <unistd.h>
 
 #include <chrono>
@@ -77,6 +78,29 @@ int benchCampaign(const Arguments& a) {
   return 0;
 }
 
+// The riser-contact benchmark (issue 7): the stress scene with its riser lines against the same
+// scene with every riser two-point, per physics step, best of `repeats`.
+int benchStress(const std::string& path, int repeats) {
+  const ScenarioSpec scene = readScenario(path);
+  ScenarioSpec two_point = scene;
+  for (ParachuteSpec& p : two_point.parachutes) p.riser.line.reset();
+  const Model lines = buildModel(scene);
+  if (!lines.capsule_contact) throw UsageError{"--stress " + path + ": no riser is a <line>"};
+  const BenchReport with = benchmarkScene(lines, repeats);
+  const BenchReport without = benchmarkScene(buildModel(two_point), repeats);
+  char line[900];
+  std::snprintf(line, sizeof line,
+                "chutesim bench --stress %s (best of %d)\n"
+                "  riser lines          %8.2f us/step  %lld steps  %.2f s wall  real-time factor %.1f\n"
+                "  two-point risers     %8.2f us/step  %lld steps  %.2f s wall  real-time factor %.1f\n"
+                "  ratio lines / two-point  %.2f\n",
+                path.c_str(), repeats, with.us_per_step, with.steps, with.wall_s, with.real_time_factor,
+                without.us_per_step, without.steps, without.wall_s, without.real_time_factor,
+                with.us_per_step / without.us_per_step);
+  std::cout << line;
+  return 0;
+}
+
 // The rendering benchmark (issue 5): 10 s of a case around its release at 1280x720 and 30 fps,
 // drawn and encoded to a scratch MP4; drawing and encoding are timed apart. ffmpeg encodes in its own
 // process, so the encoding time here is what the renderer waits for the pipe.
@@ -117,6 +141,7 @@ int verbBench(const Args& args) {
       {"cases", true, "with --campaign: cases (default 100)"},
       {"threads", true, "with --campaign: comma-separated thread counts to compare (default 1,2)"},
       {"render", false, "benchmark rendering and encoding instead: 10 s of SCENE at 30 fps"},
+      {"stress", true, "SCENE: benchmark a riser-contact scene: its riser lines against two-point risers, per step"},
       {"width", true, "with --render: frame width (default 1280)"},
       {"height", true, "with --render: frame height (default 720)"},
       {"msaa", true, "with --render: antialiasing samples (default 4)"},
@@ -126,6 +151,7 @@ int verbBench(const Args& args) {
   if (a.has("help")) {
     std::cout << "usage: chutesim bench [SCENE] [--repeats N]\n"
                  "       chutesim bench --campaign SCENE [--cases N] [--threads LIST]\n"
+                 "       chutesim bench --stress SCENE [--repeats N]\n"
                  "       chutesim bench --render [SCENE] [--width W --height H]\n\n"
                  "Flies SCENE (default scenes/drogue_failure.xml) without recording and prints the cost per\n"
                  "physics step, the real-time factor, and the ratio to a bare Bullet world with the same\n"
@@ -137,6 +163,7 @@ int verbBench(const Args& args) {
     return 0;
   }
   if (a.has("campaign")) return benchCampaign(a);
+  if (a.has("stress")) return benchStress(*a.value("stress"), static_cast<int>(a.unsignedValue("repeats", 3)));
   if (a.has("render")) {
     return benchRender(a.positional().empty() ? "scenes/drogue_failure.xml" : a.positional()[0],
                        static_cast<int>(a.unsignedValue("width", 1280)), static_cast<int>(a.unsignedValue("height", 720)),

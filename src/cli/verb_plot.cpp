@@ -27,13 +27,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Debian's interpreter, which has Debian's matplotlib and scipy (a python3 earlier on PATH, such as
-// a virtual environment, may not); CHUTESIM_PYTHON overrides.
-std::string python() {
-  if (const char* env = std::getenv("CHUTESIM_PYTHON")) return env;
-  return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-}
-
 std::string plotScript() {
   if (const char* env = std::getenv("CHUTESIM_PLOT_SCRIPT")) return env;
   return std::string(CHUTESIM_TOOLS_DIR) + "/plot_campaign.py";
@@ -113,7 +106,7 @@ int verbPlot(const Args& args) {
       << "}\n";
   std::cout << "chutesim plot: case " << index << " flown by every strategy into " << case_dir.string() << "\n";
   std::cout.flush();  // before the child writes to the same stream
-  const int rc = runProgram({python(), plotScript(), dir.string(), "--case", std::to_string(index)});
+  const int rc = runProgram({plotPython(), plotScript(), dir.string(), "--case", std::to_string(index)});
   if (rc != 0) throw std::runtime_error("the plot script failed (exit " + std::to_string(rc) + ")");
   return 0;
 }

@@ -16,5 +16,6 @@ int verbMc(const Args& args);
 int verbMerge(const Args& args);
 int verbPlot(const Args& args);
 int verbRender(const Args& args);
+int verbStress(const Args& args);
 
 }  // namespace chutesim::cli

@@ -71,6 +71,8 @@ constexpr std::array kUnits = {
     UnitRow{"lbf*s/ft", Dimension::kDamping, kLbf / kFt},
     UnitRow{"kg/m^3", Dimension::kDensity, 1.0},
     UnitRow{"slug/ft^3", Dimension::kDensity, kSlug / (kFt * kFt * kFt)},
+    UnitRow{"kg/m", Dimension::kLinearDensity, 1.0},
+    UnitRow{"lb/ft", Dimension::kLinearDensity, kLbm / kFt},
     UnitRow{"K", Dimension::kTemperature, 1.0},
     UnitRow{"degC", Dimension::kTemperature, 1.0},  // offsets only: a difference of 1 degC is 1 K
     UnitRow{"degF", Dimension::kTemperature, 5.0 / 9.0},  // likewise, a difference
@@ -98,6 +100,7 @@ std::string_view dimensionName(Dimension d) {
     case Dimension::kStiffness: return "stiffness";
     case Dimension::kDamping: return "damping";
     case Dimension::kDensity: return "density";
+    case Dimension::kLinearDensity: return "linear density";
     case Dimension::kTemperature: return "temperature difference";
     case Dimension::kFrequency: return "frequency";
   }
@@ -122,6 +125,7 @@ std::string_view siUnit(Dimension d) {
     case Dimension::kStiffness: return "N/m";
     case Dimension::kDamping: return "N*s/m";
     case Dimension::kDensity: return "kg/m^3";
+    case Dimension::kLinearDensity: return "kg/m";
     case Dimension::kTemperature: return "K";
     case Dimension::kFrequency: return "Hz";
   }

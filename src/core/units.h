@@ -24,6 +24,7 @@ enum class Dimension {
   kStiffness,     // N/m
   kDamping,       // N s/m
   kDensity,       // kg/m^3
+  kLinearDensity, // kg/m (mass per unit length: a riser)
   kTemperature,   // K (differences: a temperature offset)
   kFrequency,     // Hz
 };

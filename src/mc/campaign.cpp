@@ -82,7 +82,8 @@ FlownCase flyCase(const Model& model, long case_index, std::uint64_t seed, const
     Finished f;
     f.case_index = case_index;
     f.strategy = strategy;
-    f.row = casesRow(case_index, strategy, seed, drawn, r, riser_labels, ride_share + secondsSince(start));
+    f.row = casesRow(case_index, strategy, seed, drawn, r, riser_labels, ride_share + secondsSince(start),
+                     hasContactColumns(model.scene));
     if (r.outcome != Outcome::kCompleted) f.failure = failureRow(case_index, strategy, seed, r.diagnostic);
     out.rows.push_back(std::move(f));
     out.steps_flown += r.steps - ride.tick();
@@ -155,7 +156,7 @@ CampaignReport runCampaign(const ScenarioSpec& nominal, const CampaignOptions& o
       std::vector<DrawnValue> drawn;
       try {
         const ScenarioSpec dispersed = disperse(nominal, options.seed, static_cast<std::uint64_t>(case_index), &drawn);
-        const Model model = buildModel(dispersed, &nominal_model.aero);
+        const Model model = buildModel(dispersed, &nominal_model.aero, nominal_model.capsule_contact);
         FlownCase flown = flyCase(model, case_index, seed, pending, drawn, options, riser_labels);
         results = std::move(flown.rows);
         steps_flown = flown.steps_flown;
@@ -173,7 +174,7 @@ CampaignReport runCampaign(const ScenarioSpec& nominal, const CampaignOptions& o
           CaseResult failed;
           failed.outcome = Outcome::kNumericFault;
           failed.diagnostic = e.what();
-          f.row = casesRow(case_index, s, seed, drawn, failed, riser_labels, 0.0);
+          f.row = casesRow(case_index, s, seed, drawn, failed, riser_labels, 0.0, hasContactColumns(nominal));
           f.failure = failureRow(case_index, s, seed, e.what());
           results.push_back(f);
         }

@@ -37,13 +37,21 @@ std::string casesHeader(const ScenarioSpec& scene, const std::vector<std::string
   h += ",outcome,release_reason,window_open_time_s,release_command_time_s,release_time_s,min_alpha_total_deg,"
        "apex_forward,alpha_at_bag_extraction_deg,beta_at_bag_extraction_deg,energy_at_release_J,free_flight_s";
   for (const std::string& l : riser_labels) h.append(",peak_T_").append(l).append("_N");
+  if (hasContactColumns(scene)) h += ",riser_contact,contact_zones,peak_contact_force_N,riser_damage_J";
   h += ",wall_time_s";
   return h;
 }
 
+bool hasContactColumns(const ScenarioSpec& scene) {
+  for (const ParachuteSpec& p : scene.parachutes) {
+    if (p.riser.line) return true;
+  }
+  return false;
+}
+
 std::string casesRow(long case_index, const std::string& strategy, std::uint64_t seed_key,
                      const std::vector<DrawnValue>& drawn, const CaseResult& r,
-                     const std::vector<std::string>& riser_labels, double wall_time_s) {
+                     const std::vector<std::string>& riser_labels, double wall_time_s, bool contact_columns) {
   std::string row;
   const auto field = [&row](std::string_view text) {
     if (!row.empty()) row.push_back(',');
@@ -67,6 +75,14 @@ std::string casesRow(long case_index, const std::string& strategy, std::uint64_t
       if (p.name == l) peak = p.tension_N;
     }
     number(peak);
+  }
+  if (contact_columns) {
+    field(r.riserContact() ? "1" : "0");
+    std::string zones;
+    for (const std::string& z : r.contactZones()) zones.append(zones.empty() ? "" : ";").append(z);
+    field(zones);
+    number(r.peakContactForce());
+    number(r.riserDamage());
   }
   number(wall_time_s);
   return row;

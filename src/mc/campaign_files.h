@@ -19,9 +19,12 @@ inline constexpr const char* kFailuresHeader = "case,strategy,seed_key,diagnosti
 std::vector<std::string> riserLabels(const ScenarioSpec& scene);
 // The header: case, strategy, seed_key, one column per dispersion path, the results, wall_time_s last.
 std::string casesHeader(const ScenarioSpec& scene, const std::vector<std::string>& riser_labels);
+// With riser lines in the scene (issue 7) the header and rows also carry riser_contact (0/1),
+// contact_zones (;-joined), peak_contact_force_N and riser_damage_J, before wall_time_s.
+bool hasContactColumns(const ScenarioSpec& scene);
 std::string casesRow(long case_index, const std::string& strategy, std::uint64_t seed_key,
                      const std::vector<DrawnValue>& drawn, const CaseResult& r,
-                     const std::vector<std::string>& riser_labels, double wall_time_s);
+                     const std::vector<std::string>& riser_labels, double wall_time_s, bool contact_columns = false);
 std::string failureRow(long case_index, const std::string& strategy, std::uint64_t seed_key, const std::string& why);
 
 // The (case, strategy) pairs already in a cases.csv whose header is `header`; a torn last line is cut

@@ -1,12 +1,15 @@
 #include "mc/campaign_summary.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
+#include "core/json_string.h"
 #include "core/number_format.h"
 #include "mc/campaign_files.h"
 
@@ -18,6 +21,9 @@ struct Row {
   bool completed = false;
   bool apex_forward = false;
   double min_alpha_total = 0, alpha_bag = 0, beta_bag = 0;
+  bool contact = false;
+  std::string zones;
+  double peak_contact = 0, damage = 0;
 };
 
 int column(const std::vector<std::string>& header, const std::string& name) {
@@ -40,6 +46,9 @@ CampaignSummary summarizeCases(const std::string& cases_csv) {
   const int c_case = column(header, "case"), c_strategy = column(header, "strategy"), c_outcome = column(header, "outcome");
   const int c_min = column(header, "min_alpha_total_deg"), c_apex = column(header, "apex_forward");
   const int c_a = column(header, "alpha_at_bag_extraction_deg"), c_b = column(header, "beta_at_bag_extraction_deg");
+  const bool contact = std::find(header.begin(), header.end(), "riser_contact") != header.end();
+  const int c_contact = contact ? column(header, "riser_contact") : -1, c_zones = contact ? column(header, "contact_zones") : -1;
+  const int c_peak = contact ? column(header, "peak_contact_force_N") : -1, c_damage = contact ? column(header, "riser_damage_J") : -1;
   std::vector<std::string> order;                  // strategies in order of first appearance
   std::map<std::string, std::map<long, Row>> rows;  // strategy -> case -> row
   std::set<long> cases;
@@ -54,6 +63,12 @@ CampaignSummary summarizeCases(const std::string& cases_csv) {
     r.min_alpha_total = std::stod(f[static_cast<size_t>(c_min)]);
     r.alpha_bag = std::stod(f[static_cast<size_t>(c_a)]);
     r.beta_bag = std::stod(f[static_cast<size_t>(c_b)]);
+    if (contact) {
+      r.contact = f[static_cast<size_t>(c_contact)] == "1";
+      r.zones = f[static_cast<size_t>(c_zones)];
+      r.peak_contact = std::stod(f[static_cast<size_t>(c_peak)]);
+      r.damage = std::stod(f[static_cast<size_t>(c_damage)]);
+    }
     const std::string& s = f[static_cast<size_t>(c_strategy)];
     if (!rows.count(s)) order.push_back(s);
     rows[s][r.case_index] = r;
@@ -64,13 +79,27 @@ CampaignSummary summarizeCases(const std::string& cases_csv) {
   for (const std::string& s : order) {
     StrategySummary ss;
     ss.strategy = s;
-    std::vector<double> mins, alphas, betas;
+    std::vector<double> mins, alphas, betas, damages;
+    ss.has_contact = contact;
     for (const auto& [k, r] : rows[s]) {
       if (!r.completed) {
         ++ss.failed;
         continue;
       }
       ++ss.n;
+      if (contact) {
+        ss.riser_contact += r.contact ? 1 : 0;
+        std::stringstream zs(r.zones);
+        for (std::string z; std::getline(zs, z, ';');) {
+          if (z.empty()) continue;
+          auto it = std::find_if(ss.contact_zones.begin(), ss.contact_zones.end(), [&](const auto& e) { return e.first == z; });
+          if (it == ss.contact_zones.end()) ss.contact_zones.emplace_back(z, 1);
+          else ++it->second;
+        }
+        ss.peak_contact_force_N = std::max(ss.peak_contact_force_N, r.peak_contact);
+        ss.max_riser_damage_J = std::max(ss.max_riser_damage_J, r.damage);
+        damages.push_back(r.damage);
+      }
       ss.below_90 += r.apex_forward ? 1 : 0;
       mins.push_back(r.min_alpha_total);
       alphas.push_back(r.alpha_bag);
@@ -83,6 +112,7 @@ CampaignSummary summarizeCases(const std::string& cases_csv) {
     ss.p50 = stats::percentile(mins, 50.0);
     ss.alpha_bag = stats::meanStd(alphas);
     ss.beta_bag = stats::meanStd(betas);
+    ss.riser_damage = stats::meanStd(damages);
     out.strategies.push_back(ss);
   }
   // Paired: only the cases both strategies completed.
@@ -115,7 +145,15 @@ std::string summaryJson(const CampaignSummary& s) {
          num(t.p5) + ", \"50\": " + num(t.p50) + "}" + ", \"alpha_at_bag_extraction_deg\": {\"mean\": " +
          num(t.alpha_bag.mean) + ", \"std\": " + num(t.alpha_bag.stddev) + "}" +
          ", \"beta_at_bag_extraction_deg\": {\"mean\": " + num(t.beta_bag.mean) + ", \"std\": " + num(t.beta_bag.stddev) +
-         "}}" + (i + 1 < s.strategies.size() ? ",\n" : "\n");
+         "}";
+    if (t.has_contact) {
+      std::string zones = "{";
+      for (const auto& [z, n] : t.contact_zones) zones += (zones.size() > 1 ? ", " : "") + jsonQuoted(z) + ": " + std::to_string(n);
+      j += ", \"riser_contact\": " + std::to_string(t.riser_contact) + ", \"contact_zones\": " + zones + "}" +
+           ", \"peak_contact_force_N\": " + num(t.peak_contact_force_N) + ", \"riser_damage_J\": {\"mean\": " +
+           num(t.riser_damage.mean) + ", \"max\": " + num(t.max_riser_damage_J) + "}";
+    }
+    j += std::string("}") + (i + 1 < s.strategies.size() ? ",\n" : "\n");
   }
   j += "  ],\n  \"mcnemar\": [\n";
   for (size_t i = 0; i < s.pairs.size(); ++i) {

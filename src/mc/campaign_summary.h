@@ -18,6 +18,13 @@ struct StrategySummary {
   stats::Interval below_90_ci;
   double p0135 = 0, p1 = 0, p5 = 0, p50 = 0;  // min total AoA percentiles, deg
   stats::MeanStd alpha_bag, beta_bag;         // at main bag extraction, deg
+  // Riser contact (issue 7), when the campaign's scene has riser lines.
+  bool has_contact = false;
+  long riser_contact = 0;                     // completed cases with riser contact
+  std::vector<std::pair<std::string, long>> contact_zones;  // zone -> cases, in the order first seen
+  double peak_contact_force_N = 0;            // largest over the cases
+  stats::MeanStd riser_damage;                // J, over the completed cases
+  double max_riser_damage_J = 0;
 };
 
 struct PairedTest {

@@ -1,6 +1,8 @@
 #pragma once
 // Plain descriptions of what the physics world holds. No Bullet type appears here: the physics
 // module is the only code that sees Bullet (DESIGN.md module table).
+#include <vector>
+
 #include "core/vec.h"
 
 namespace chutesim {
@@ -47,6 +49,44 @@ struct RiserParams {
   // spread of the legs, L their length). twist_arm_m is the effective r^2 / L of the whole riser;
   // 0 makes the riser a free swivel.
   double twist_arm_m = 0.0;
+};
+
+// A riser as a line of `segments` equal segments (issue 7: riser contact), in place of the two-point
+// riser: the same whole-riser length, stiffness and damping (each segment has N times the stiffness
+// and damping over 1/N of the length, so both forms give the same steady tension and stretch), with
+// the riser's mass lumped at the inner nodes, cross-flow drag on them, and contact with friction
+// against the world's contact shapes (physics/riser_line.h has the solve).
+struct RiserLineParams {
+  RiserParams riser;
+  int segments = 20;
+  double mass_per_length_kgpm = 0.1;
+  double radius_m = 0.02;             // half the riser's thickness: the contact offset from a surface
+  double friction = 0.3;              // Coulomb coefficient against every contact shape
+  double drag_diameter_m = 0.05;      // cross-flow drag width (webbing width), 0 for none
+  double drag_coefficient = 1.2;      // cross-flow drag coefficient on that width
+  // Stowed: the line starts packed in a bag at end B and pays out, node by node, as B moves away
+  // (a deployment); else it starts straight between its ends.
+  bool stowed = false;
+};
+
+// Where one node of a riser line touches a contact shape over the last step.
+struct NodeContact {
+  int node = 0;                 // 1 .. segments-1 (the inner nodes)
+  int body = -1;                // the shape's body
+  int zone = -1;                // the shape's zone index
+  Vec3 point_shape_m = Vec3::Zero();  // contact point, shape frame (for the capsule: structural frame)
+  Vec3 point_world_m = Vec3::Zero();
+  double normal_N = 0.0;        // normal force over the step
+  double friction_N = 0.0;      // friction force magnitude
+  double slip_mps = 0.0;        // sliding speed of the node over the surface
+};
+
+// The line's shape and contacts after the last step.
+struct RiserLineState {
+  std::vector<Vec3> points_m;          // end A, the inner nodes, end B (world)
+  std::vector<double> tension_N;       // per segment
+  std::vector<NodeContact> contacts;   // touching nodes, in node order
+  int stowed_nodes = 0;                // inner nodes still in the bag
 };
 
 struct RiserState {

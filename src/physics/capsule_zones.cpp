@@ -29,6 +29,18 @@ Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const V
   return a + ab * (vb / denom) + ac * (vc / denom);
 }
 
+ZoneTriangles zoneTriangles(const std::string& name, const std::vector<Vec3>& vertices,
+                            const std::vector<std::array<int, 3>>& triangles) {
+  ZoneTriangles z;
+  z.name = name;
+  z.triangles.reserve(triangles.size());
+  for (const auto& t : triangles) {
+    z.triangles.push_back({vertices.at(static_cast<size_t>(t[0])), vertices.at(static_cast<size_t>(t[1])),
+                           vertices.at(static_cast<size_t>(t[2]))});
+  }
+  return z;
+}
+
 CapsuleZones::CapsuleZones(std::vector<ZoneTriangles> zones) {
   for (ZoneTriangles& z : zones) {
     Zone out;

@@ -17,6 +17,10 @@ struct ZoneTriangles {
   std::vector<std::array<Vec3, 3>> triangles;
 };
 
+// A zone from an indexed mesh group (a mesh asset's zone: its vertices and vertex-index triangles).
+ZoneTriangles zoneTriangles(const std::string& name, const std::vector<Vec3>& vertices,
+                            const std::vector<std::array<int, 3>>& triangles);
+
 // The point of triangle (a, b, c) nearest to p.
 Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 

@@ -5,7 +5,9 @@
 #include <Eigen/Eigenvalues>
 #include <stdexcept>
 
+#include "physics/body_point.h"
 #include "physics/riser_constraint.h"
+#include "physics/riser_line.h"
 
 namespace chutesim {
 namespace {
@@ -14,6 +16,13 @@ btVector3 toBt(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 Vec3 fromBt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 btQuaternion toBt(const Quat& q) { return {q.x(), q.y(), q.z(), q.w()}; }
 Quat fromBt(const btQuaternion& q) { return Quat(q.w(), q.x(), q.y(), q.z()); }
+Mat3 fromBt(const btMatrix3x3& m) {
+  Mat3 out;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) out(i, j) = m[i][j];
+  }
+  return out;
+}
 
 // Bullet wants a diagonal inertia in the body's own frame, so a body with products of inertia is
 // simulated in its principal frame: q_bullet = q_body * q_principal. A diagonal inertia keeps the
@@ -85,10 +94,36 @@ struct PhysicsWorld::Impl {
   };
   std::vector<Body> bodies;
   struct Riser {
-    std::unique_ptr<RiserConstraint> constraint;
+    std::unique_ptr<RiserConstraint> constraint;  // a two-point riser, or
+    std::unique_ptr<RiserLine> line;              // a line, stepped by step() between its ends:
+    int body_a = -1, body_b = -1;
+    btVector3 pivot_a{0, 0, 0}, pivot_b{0, 0, 0};  // principal frames, from the CGs
     bool active = false;
   };
   std::vector<Riser> risers;
+  struct Shape {
+    std::shared_ptr<const ContactShape> shape;
+    int body = -1;
+    btVector3 origin{0, 0, 0};  // the shape frame's origin, principal frame
+  };
+  std::vector<Shape> shapes;
+  std::vector<PlacedShape> placed;  // this step's
+  LineAir air;
+
+  LineEnd lineEnd(int body, const btVector3& pivot) const {
+    const btRigidBody& rb = *at(body).rigid;
+    const btVector3 r = rb.getWorldTransform().getBasis() * pivot;
+    LineEnd e;
+    e.position_m = fromBt(rb.getCenterOfMassPosition() + r);
+    e.velocity_mps = fromBt(rb.getLinearVelocity() + rb.getAngularVelocity().cross(r));
+    e.acceleration_mps2 = fromBt(pointAcceleration(rb, r));
+    e.point_inverse_mass = fromBt(pointInverseMass(rb, r));
+    e.omega_radps = fromBt(rb.getAngularVelocity());
+    e.inverse_inertia = fromBt(rb.getInvInertiaTensorWorld());
+    return e;
+  }
+  void placeShapes();
+  void stepLines(double h);
 
   Body& at(int handle) {
     if (handle < 0 || handle >= static_cast<int>(bodies.size())) throw std::out_of_range("body handle");
@@ -141,9 +176,17 @@ PhysicsWorld::PhysicsWorld(const PhysicsWorld& other) : PhysicsWorld(other.m_imp
   };
   for (const Impl::Riser& from : other.m_impl->risers) {
     Impl::Riser riser;
-    const RiserConstraint& c = *from.constraint;
-    riser.constraint = std::make_unique<RiserConstraint>(c, *m_impl->bodies[bodyHandle(c.getRigidBodyA())].rigid,
-                                                         *m_impl->bodies[bodyHandle(c.getRigidBodyB())].rigid);
+    if (from.line) {
+      riser.line = std::make_unique<RiserLine>(*from.line);
+      riser.body_a = from.body_a;
+      riser.body_b = from.body_b;
+      riser.pivot_a = from.pivot_a;
+      riser.pivot_b = from.pivot_b;
+    } else {
+      const RiserConstraint& c = *from.constraint;
+      riser.constraint = std::make_unique<RiserConstraint>(c, *m_impl->bodies[bodyHandle(c.getRigidBodyA())].rigid,
+                                                           *m_impl->bodies[bodyHandle(c.getRigidBodyB())].rigid);
+    }
     riser.active = from.active;
     m_impl->risers.push_back(std::move(riser));
   }
@@ -154,11 +197,15 @@ PhysicsWorld::PhysicsWorld(const PhysicsWorld& other) : PhysicsWorld(other.m_imp
       if (other.m_impl->risers[r].constraint.get() == c) m_impl->world.addConstraint(m_impl->risers[r].constraint.get(), true);
     }
   }
+  // Lines and shapes hold only state this project owns (no Bullet contact manifold): a value copy
+  // steps on bit for bit.
+  m_impl->shapes = other.m_impl->shapes;
+  m_impl->air = other.m_impl->air;
 }
 
 PhysicsWorld::~PhysicsWorld() {
   for (auto& r : m_impl->risers) {
-    if (r.active) m_impl->world.removeConstraint(r.constraint.get());
+    if (r.active && r.constraint) m_impl->world.removeConstraint(r.constraint.get());
   }
   for (auto& b : m_impl->bodies) m_impl->world.removeRigidBody(b.rigid.get());
 }
@@ -214,10 +261,43 @@ int PhysicsWorld::addRiser(int body_a, const Vec3& r_a_body, int body_b, const V
   return static_cast<int>(m_impl->risers.size()) - 1;
 }
 
+int PhysicsWorld::addRiserLine(int body_a, const Vec3& r_a_body, int body_b, const Vec3& r_b_body,
+                               const RiserLineParams& p) {
+  Impl::Riser riser;
+  riser.body_a = body_a;
+  riser.body_b = body_b;
+  riser.pivot_a = toBt(m_impl->at(body_a).axes.rotation.conjugate() * r_a_body);
+  riser.pivot_b = toBt(m_impl->at(body_b).axes.rotation.conjugate() * r_b_body);
+  riser.line = std::make_unique<RiserLine>(p, m_impl->lineEnd(body_a, riser.pivot_a), m_impl->lineEnd(body_b, riser.pivot_b));
+  riser.active = true;
+  m_impl->risers.push_back(std::move(riser));
+  return static_cast<int>(m_impl->risers.size()) - 1;
+}
+
+bool PhysicsWorld::isLine(int handle) const { return m_impl->risers.at(static_cast<size_t>(handle)).line != nullptr; }
+
+RiserLineState PhysicsWorld::riserLine(int handle) const {
+  const Impl::Riser& r = m_impl->risers.at(static_cast<size_t>(handle));
+  return r.line ? r.line->lineState() : RiserLineState{};
+}
+
+void PhysicsWorld::addContactShape(int body, std::shared_ptr<const ContactShape> shape, const Vec3& origin_body_m) {
+  Impl::Shape s;
+  s.shape = std::move(shape);
+  s.body = body;
+  s.origin = toBt(m_impl->at(body).axes.rotation.conjugate() * origin_body_m);
+  m_impl->shapes.push_back(std::move(s));
+}
+
+void PhysicsWorld::setAir(double density_kgpm3, const Vec3& wind_mps) {
+  m_impl->air.density_kgpm3 = density_kgpm3;
+  m_impl->air.wind_mps = wind_mps;
+}
+
 void PhysicsWorld::removeRiser(int handle) {
   Impl::Riser& r = m_impl->risers.at(static_cast<size_t>(handle));
   if (!r.active) return;
-  m_impl->world.removeConstraint(r.constraint.get());
+  if (r.constraint) m_impl->world.removeConstraint(r.constraint.get());
   r.active = false;
 }
 
@@ -239,13 +319,26 @@ void PhysicsWorld::applyImpulse(int handle, const Vec3& impulse_Ns, const Vec3& 
   body.rigid->applyImpulse(toBt(impulse_Ns), r_world);
 }
 
+void PhysicsWorld::setBodyState(int handle, const Quat& orientation, const Vec3& velocity_mps, const Vec3& omega_body_radps) {
+  Impl::Body& body = m_impl->at(handle);
+  btRigidBody& rb = *body.rigid;
+  const btTransform t(toBt(orientation * body.axes.rotation), rb.getCenterOfMassPosition());
+  rb.setWorldTransform(t);
+  rb.setCenterOfMassTransform(t);
+  rb.setLinearVelocity(toBt(velocity_mps));
+  rb.setAngularVelocity(toBt(orientation * omega_body_radps));
+  rb.updateInertiaTensor();
+}
+
 void PhysicsWorld::step(double h) {
   for (auto& b : m_impl->bodies) {
     btRigidBody& rb = *b.rigid;
     if (rb.getInvMass() > 0) rb.applyCentralForce(btVector3(0, 0, -m_impl->gravity / rb.getInvMass()));
   }
+  // Lines first: their end and contact forces join the forces the two-point risers' solve sees.
+  m_impl->stepLines(h);
   for (auto& r : m_impl->risers) {
-    if (r.active) r.constraint->prepare(h);
+    if (r.active && r.constraint) r.constraint->prepare(h);
   }
   // Exactly one step of h (engine-notes.md: maxSubSteps 0); forces are cleared afterwards.
   m_impl->world.stepSimulation(h, 0);
@@ -269,7 +362,54 @@ BodyMotion PhysicsWorld::motion(int handle) const {
 }
 
 RiserState PhysicsWorld::riser(int handle) const {
-  return m_impl->risers.at(static_cast<size_t>(handle)).constraint->state();
+  const Impl::Riser& r = m_impl->risers.at(static_cast<size_t>(handle));
+  return r.line ? r.line->state() : r.constraint->state();
+}
+
+// Each shape where its body is now, with the body's motion (the lines take it as given over the step).
+void PhysicsWorld::Impl::placeShapes() {
+  placed.clear();
+  for (const Shape& s : shapes) {
+    const Body& b = at(s.body);
+    const btRigidBody& rb = *b.rigid;
+    PlacedShape p;
+    p.shape = s.shape.get();
+    p.body = s.body;
+    const btMatrix3x3& basis = rb.getWorldTransform().getBasis();
+    p.origin_m = fromBt(rb.getCenterOfMassPosition() + basis * s.origin);
+    p.rotation = fromBt(basis) * b.axes.rotation.conjugate().toRotationMatrix();
+    p.cg_m = fromBt(rb.getCenterOfMassPosition());
+    p.velocity_mps = fromBt(rb.getLinearVelocity());
+    p.omega_radps = fromBt(rb.getAngularVelocity());
+    p.acceleration_mps2 = fromBt(rb.getTotalForce() * rb.getInvMass());
+    placed.push_back(p);
+  }
+}
+
+// Every active line, in handle order: its ends now, its solve, and its forces on the bodies (ends at
+// their attach points, twist about the chord, contact reactions where the nodes touch).
+void PhysicsWorld::Impl::stepLines(double h) {
+  bool any = false;
+  for (const Riser& r : risers) any = any || (r.active && r.line);
+  if (!any) return;
+  placeShapes();
+  const Vec3 g(0, 0, -gravity);
+  for (Riser& r : risers) {
+    if (!r.active || !r.line) continue;
+    const LineForces& f = r.line->step(h, lineEnd(r.body_a, r.pivot_a), lineEnd(r.body_b, r.pivot_b), placed, g, air);
+    btRigidBody& a = *at(r.body_a).rigid;
+    btRigidBody& b = *at(r.body_b).rigid;
+    a.applyForce(toBt(f.end_a_N), a.getWorldTransform().getBasis() * r.pivot_a);
+    b.applyForce(toBt(f.end_b_N), b.getWorldTransform().getBasis() * r.pivot_b);
+    if (f.twist_torque_Nm != 0) {
+      a.applyTorque(toBt(f.twist_axis * f.twist_torque_Nm));
+      b.applyTorque(toBt(-f.twist_axis * f.twist_torque_Nm));
+    }
+    for (const LineForces::OnShape& s : f.on_shapes) {
+      btRigidBody& body = *at(s.body).rigid;
+      body.applyForce(toBt(s.force_N), toBt(s.point_m) - body.getCenterOfMassPosition());
+    }
+  }
 }
 
 int PhysicsWorld::bodyCount() const { return static_cast<int>(m_impl->bodies.size()); }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "physics/body_types.h"
+#include "physics/contact_shape.h"
 
 namespace chutesim {
 
@@ -25,6 +26,16 @@ class PhysicsWorld {
 
   // Adds a riser between body-fixed points (body axes, from each CG); returns its handle.
   int addRiser(int body_a, const Vec3& r_a_body, int body_b, const Vec3& r_b_body, const RiserParams& p);
+  // Adds a riser as a line of segments that touches the contact shapes (physics/riser_line.h), in
+  // the same handle space as addRiser: riser(), removeRiser() and riserActive() take either.
+  int addRiserLine(int body_a, const Vec3& r_a_body, int body_b, const Vec3& r_b_body, const RiserLineParams& p);
+  bool isLine(int riser) const;
+  RiserLineState riserLine(int riser) const;  // empty for a two-point riser
+  // Gives a body a solid that riser lines collide with; `origin_body_m` is the shape frame's origin
+  // in body axes (from the CG), the shape's axes being the body's.
+  void addContactShape(int body, std::shared_ptr<const ContactShape> shape, const Vec3& origin_body_m);
+  // The air the lines' nodes move through for the coming steps (their cross-flow drag).
+  void setAir(double density_kgpm3, const Vec3& wind_mps);
   // Removes a riser from the Bullet world (removeConstraint): a drogue release, or a re-rigging.
   void removeRiser(int riser);
   bool riserActive(int riser) const;
@@ -35,6 +46,9 @@ class PhysicsWorld {
   // An instantaneous impulse at a body-fixed point (body axes), e.g. a mortar's reaction.
   void applyImpulse(int body, const Vec3& impulse_Ns_world, const Vec3& r_body);
 
+  // Sets a body's attitude (body -> world), velocity (world) and body rates at once, its position
+  // kept: an analysis imposing a state at an event (stress sweeps).
+  void setBodyState(int body, const Quat& orientation, const Vec3& velocity_mps, const Vec3& omega_body_radps);
   // One step of h seconds: gravity, risers (implicit tension), then Bullet's integrator.
   void step(double h_s);
 

@@ -3,23 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "physics/body_point.h"
+
 namespace chutesim {
-namespace {
-
-// Acceleration of a body-fixed point from the forces accumulated on the body for this step:
-// a = F/m + alpha x r + w x (w x r), alpha = I^-1 tau (gyroscopic torque neglected over one step).
-btVector3 pointAcceleration(const btRigidBody& body, const btVector3& r) {
-  const btVector3 w = body.getAngularVelocity();
-  const btVector3 alpha = body.getInvInertiaTensorWorld() * body.getTotalTorque();
-  return body.getTotalForce() * body.getInvMass() + alpha.cross(r) + w.cross(w.cross(r));
-}
-
-btScalar inverseMassAlong(const btRigidBody& body, const btVector3& r, const btVector3& n) {
-  const btVector3 rn = r.cross(n);
-  return body.getInvMass() + rn.dot(body.getInvInertiaTensorWorld() * rn);
-}
-
-}  // namespace
 
 RiserConstraint::RiserConstraint(btRigidBody& a, const btVector3& pivot_a, btRigidBody& b,
                                  const btVector3& pivot_b, const RiserParams& params)

@@ -79,6 +79,7 @@ std::vector<ElementRule> buildRules() {
                     {"turbulence", C::kOptional},
                     {"initial", C::kRequired},
                     {"failure", C::kList},
+                    {"impose", C::kOptional},
                     {"integration", C::kOptional},
                     {"gravity", C::kOptional},
                     {"dispersion", C::kByPath}}});
@@ -145,6 +146,22 @@ std::vector<ElementRule> buildRules() {
                     quantity("twist_arm", D::kLength,
                              "Effective r^2/L of the legs or lines: twist stiffness k_t = T * twist_arm; 0 = swivel.")
                         .def("0").ge(0)},
+                   {{"line", C::kOptional}}});
+  rules.push_back({"line",
+                   "Model this riser as a line of segments that touches the capsule (riser contact), in place of "
+                   "the two-point riser: the same length, stiffness and damping per unit length, its mass at the "
+                   "inner nodes, cross-flow drag, Coulomb friction on the vehicle's <mesh>. It pays out of the "
+                   "bag from the attach point as the canopy leaves.",
+                   {integer("segments", "Number of equal segments.").def("60").ge(2).le(1000),
+                    quantity("mass_per_length", D::kLinearDensity, "Riser mass per unit length.").def("0.1").gt(0),
+                    quantity("thickness", D::kLength, "Riser thickness: contact is made at half of it.").def("0.04").gt(0).le(0.5),
+                    quantity("friction", D::kNone, "Coulomb friction coefficient against the capsule.").def("0.3").ge(0).le(2),
+                    quantity("drag_width", D::kLength, "Width for cross-flow drag (0: none).").def("0.05").ge(0),
+                    quantity("drag_coefficient", D::kNone, "Cross-flow drag coefficient on that width.").def("1.2").ge(0),
+                    quantity("contact_threshold", D::kForce,
+                             "A touch counts as riser contact (summary riser_contact, contact_zones) when the riser presses "
+                             "on a zone this hard; lighter touches (a slack riser lying on the bay) are still recorded.")
+                        .def("1000").ge(0)},
                    {}});
   rules.push_back({"canopy", "Canopy properties.",
                    {quantity("mass", D::kMass, "Canopy mass.").req().gt(0),
@@ -265,6 +282,19 @@ std::vector<ElementRule> buildRules() {
                    {text("parachute", "Name of the parachute.").req(),
                     integer("index", "Which canopy, 0-based, below the parachute's count.").req().ge(0),
                     choice("mode", {"no_deploy"}, "no_deploy: the canopy never leaves the capsule.").def("no_deploy")},
+                   {}});
+  rules.push_back({"impose",
+                   "Analysis (riser-contact stress cases): at the first EVENT, turn the capsule by the least "
+                   "rotation that gives these air angles and set these body rates; what is not written is kept. "
+                   "chutesim stress sweeps them from here.",
+                   {choice("event", {"start", "drogue_mortar", "drogue_line_stretch", "release", "bag_extraction", "main_line_stretch"},
+                           "When: drogue_mortar is before the first drogue fires, release is the physical release, bag_extraction and main_line_stretch the first. At a line stretch the turn moves the capsule under its deployed riser lines.")
+                        .req(),
+                    quantity("alpha", D::kAngle, "Angle of attack, eq. 9 (180 deg: heat shield forward)."),
+                    quantity("beta", D::kAngle, "Sideslip, eq. 9."),
+                    quantity("p", D::kAngularRate, "Roll rate."),
+                    quantity("q", D::kAngularRate, "Pitch rate."),
+                    quantity("r", D::kAngularRate, "Yaw rate.")},
                    {}});
   rules.push_back({"integration", "Physics step and recording.",
                    {quantity("step", D::kTime, "Physics step.").req().ge(1e-4).le(0.02),

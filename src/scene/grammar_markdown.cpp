@@ -117,7 +117,7 @@ std::string scenarioGrammarMarkdown() {
                             Dimension::kAngle,     Dimension::kArea,         Dimension::kVolume,
                             Dimension::kVelocity,  Dimension::kAcceleration, Dimension::kAngularRate,
                             Dimension::kInertia,   Dimension::kStiffness,    Dimension::kDamping,
-                            Dimension::kDensity,   Dimension::kTemperature,  Dimension::kFrequency};
+                            Dimension::kDensity,   Dimension::kLinearDensity, Dimension::kTemperature, Dimension::kFrequency};
   for (Dimension d : dims) {
     out << "| " << dimensionName(d) << " | " << siUnit(d) << " | " << defaultUnitFor(d) << " | " << knownUnits(d)
         << " |\n";

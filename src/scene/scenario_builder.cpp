@@ -127,7 +127,13 @@ ParachuteSpec readParachute(const ElementReader& p, ParachuteSources& sources) {
 
   const ElementReader riser(*p.child("riser"));
   out.riser = RiserSpec{riser.number("length"), riser.number("stiffness"), riser.number("damping"),
-                        riser.number("twist_arm"), riser.loc()};
+                        riser.number("twist_arm"), riser.loc(), std::nullopt};
+  if (const XmlNode* line = riser.child("line")) {
+    const ElementReader l(*line);
+    out.riser.line = RiserSpec::Line{static_cast<int>(l.integer("segments")), l.number("mass_per_length"),
+                                     l.number("thickness"), l.number("friction"), l.number("drag_width"),
+                                     l.number("drag_coefficient"), l.number("contact_threshold"), l.loc()};
+  }
 
   const ElementReader canopy(*p.child("canopy"));
   out.canopy_mass_kg = canopy.number("mass");
@@ -451,6 +457,18 @@ BuiltScenario buildScenario(const XmlNode& scene, const std::string& path) {
     spec.failures.push_back(FailureSpec{failure.text("parachute"), static_cast<int>(failure.integer("index")),
                                         failure.text("mode"), failure.loc()});
     sources.failures.push_back(FailureSources{failure.where("parachute"), failure.where("index")});
+  }
+  if (const XmlNode* imp = root.child("impose")) {
+    const ElementReader e(*imp);
+    ImposeSpec is;
+    is.event = e.text("event");
+    if (e.has("alpha")) is.alpha_rad = e.number("alpha");
+    if (e.has("beta")) is.beta_rad = e.number("beta");
+    if (e.has("p")) is.rates_radps.x() = e.number("p");
+    if (e.has("q")) is.rates_radps.y() = e.number("q");
+    if (e.has("r")) is.rates_radps.z() = e.number("r");
+    is.loc = e.loc();
+    spec.impose = is;
   }
   if (const XmlNode* i = root.child("integration")) {
     const ElementReader integration(*i);

@@ -10,6 +10,8 @@
 //    180 deg), +z completing the paper's body axes (eq. 9). Attach points, the CG, the moment
 //    reference point and the mesh are all given in this frame.
 //  - body: structural axes translated to the CG (the inertia is given about the CG in body axes).
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +51,18 @@ struct RiserSpec {
   double damping_Nspm = 2000.0;      // c of the whole riser
   double twist_arm_m = 0.0;          // r^2 / L of its legs or lines: k_t = T twist_arm (0 = swivel)
   SourceLoc loc;
+  // <line>: the riser as a line of segments that touches the capsule (issue 7), else two-point.
+  struct Line {
+    int segments = 60;
+    double mass_per_length_kgpm = 0.1;
+    double thickness_m = 0.04;
+    double friction = 0.3;
+    double drag_width_m = 0.05;
+    double drag_coefficient = 1.2;
+    double contact_threshold_N = 1000.0;
+    SourceLoc loc;
+  };
+  std::optional<Line> line;
 };
 
 struct ParachuteSpec {
@@ -137,6 +151,15 @@ struct IntegrationSpec {
   SourceLoc loc;
 };
 
+// <impose>: a state imposed at an event (riser-contact stress cases); NaN = keep.
+struct ImposeSpec {
+  std::string event;
+  double alpha_rad = std::numeric_limits<double>::quiet_NaN();
+  double beta_rad = std::numeric_limits<double>::quiet_NaN();
+  Vec3 rates_radps = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  SourceLoc loc;
+};
+
 struct ScenarioSpec {
   std::string path;  // the top scene file
   std::string title;
@@ -150,6 +173,7 @@ struct ScenarioSpec {
   TurbulenceSpec turbulence;
   InitialStateSpec initial;
   std::vector<FailureSpec> failures;
+  std::optional<ImposeSpec> impose;
   IntegrationSpec integration;
   double gravity_mps2 = kStandardGravity;
   // Per-case Monte Carlo dispersions, applied in order by mc::disperse(); empty = nominal only.

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "core/vec.h"
 #include "sim/event_log.h"
 
 namespace chutesim {
@@ -13,6 +14,32 @@ struct RiserPeak {
   std::string name;      // e.g. "drogue_1"
   double tension_N = 0;  // peak over the run
   double time_s = 0;     // when it occurred
+};
+
+// Riser contact (issue 7), per riser and zone of the capsule over the run.
+struct ContactRecord {
+  std::string riser;              // e.g. "main_2"
+  std::string zone;               // e.g. "forward_bay_cover"
+  double first_contact_s = -1;
+  double contact_time_s = 0;      // total time any node of the riser touched the zone
+  double peak_normal_N = 0;       // the largest normal force of the riser's nodes on the zone at once
+  double peak_time_s = 0;
+  double slide_m = 0;             // the riser's sliding over the zone: the integral of its nodes'
+                                  // normal-force-weighted mean sliding speed
+  double damage_J = 0;            // integral of friction force times sliding speed over its nodes
+  bool loaded = false;            // peak_normal_N reached the riser's contact threshold
+};
+
+// One node of one riser on one zone, from first touch to last (contacts.csv).
+struct ContactInterval {
+  std::string riser;
+  int node = 0;                   // 1 .. segments - 1, from the capsule's end
+  std::string zone;
+  double start_s = 0, end_s = 0;
+  Vec3 point_m = Vec3::Zero();    // structural frame, where the normal force peaked
+  double peak_normal_N = 0;
+  double slide_m = 0;
+  double damage_J = 0;
 };
 
 struct CaseResult {
@@ -46,6 +73,14 @@ struct CaseResult {
   bool main_inflation_reached = false;
 
   std::vector<RiserPeak> peak_tension;
+  std::vector<ContactRecord> contacts;            // empty without riser lines or without a touch
+  std::vector<ContactInterval> contact_intervals;
+  // Riser contact: a riser pressed on a zone at least as hard as its <line>'s contact_threshold;
+  // every touch, however light, is in `contacts` and `contact_intervals`.
+  bool riserContact() const;
+  std::vector<std::string> contactZones() const;  // of loaded contacts: distinct, in the order first touched
+  double peakContactForce() const;                // N, over every riser and zone
+  double riserDamage() const;                     // J, the sum over every riser and zone
   EventLog events;
   double wall_time_s = 0;
 };

@@ -2,6 +2,8 @@
 // The read-only model of a scene (DESIGN.md convention 4): the spec plus everything loaded or
 // derived from it. Built once, shared by every case and strategy that flies it; never changes while
 // a case runs.
+#include <memory>
+
 #include "aero/atmosphere.h"
 #include "aero/capsule_aero.h"
 #include "aero/wind_profile.h"
@@ -11,6 +13,8 @@
 
 namespace chutesim {
 
+class ContactShape;
+
 struct Model {
   ScenarioSpec scene;
   CapsuleAero aero;
@@ -18,10 +22,16 @@ struct Model {
   WindProfile wind;
   DerivedQuantities derived;
   sdr::EnergyParams energy;  // eq. 31 parameters from the same tables the truth model flies
+  // The capsule's contact surface from the vehicle's <mesh> (structural frame), when a riser is a
+  // <line> (riser contact, issue 7); null otherwise.
+  std::shared_ptr<const ContactShape> capsule_contact;
+  bool hasRiserLines() const;
 };
 
 // Loads the aero tables and derives the rest; throws InputError for bad tables. With `tables`, the
 // capsule tables already loaded for another case are reused (a campaign reads its CSV files once).
-Model buildModel(const ScenarioSpec& scene, const CapsuleAero* tables = nullptr);
+// Likewise `contact`, the capsule's contact surface already built from the same mesh.
+Model buildModel(const ScenarioSpec& scene, const CapsuleAero* tables = nullptr,
+                 std::shared_ptr<const ContactShape> contact = nullptr);
 
 }  // namespace chutesim

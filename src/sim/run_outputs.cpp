@@ -41,6 +41,17 @@ void writeEventsCsv(const CaseResult& r, const std::string& path) {
   }
 }
 
+void writeContactsCsv(const CaseResult& r, const std::string& path) {
+  std::ofstream out = openOut(path);
+  out << "riser,node,zone,t_start_s,t_end_s,x_m,y_m,z_m,peak_normal_N,slide_m,damage_J\n";
+  for (const ContactInterval& c : r.contact_intervals) {
+    out << csvField(c.riser) << ',' << c.node << ',' << csvField(c.zone) << ',' << formatNumber(c.start_s) << ','
+        << formatNumber(c.end_s) << ',' << formatNumber(c.point_m.x()) << ',' << formatNumber(c.point_m.y()) << ','
+        << formatNumber(c.point_m.z()) << ',' << formatNumber(c.peak_normal_N) << ',' << formatNumber(c.slide_m) << ','
+        << formatNumber(c.damage_J) << '\n';
+  }
+}
+
 void writeOracleCsv(const OracleResult& oracle, const std::string& path) {
   std::ofstream out = openOut(path);
   out << "offset_s,release_command_time_s,min_alpha_total_deg,apex_forward,outcome,best\n";
@@ -94,6 +105,21 @@ std::string summaryJson(const CaseResult& r, const Model& m) {
     peaks += (i ? ", " : "") + jsonQuoted(r.peak_tension[i].name) + ": " + num(r.peak_tension[i].tension_N);
   }
   field("peak_riser_tension_N", peaks + "}");
+  field("riser_contact", r.riserContact() ? "true" : "false");
+  std::string zones = "[";
+  for (const std::string& z : r.contactZones()) zones += (zones.size() > 1 ? ", " : "") + jsonQuoted(z);
+  field("contact_zones", zones + "]");
+  field("peak_contact_force_N", num(r.peakContactForce()));
+  field("riser_damage_J", num(r.riserDamage()));
+  std::string records = "[";
+  for (const ContactRecord& c : r.contacts) {
+    records += std::string(records.size() > 1 ? "," : "") + "\n    {\"riser\": " + jsonQuoted(c.riser) +
+               ", \"zone\": " + jsonQuoted(c.zone) + ", \"first_contact_s\": " + num(c.first_contact_s) +
+               ", \"contact_time_s\": " + num(c.contact_time_s) + ", \"peak_normal_N\": " + num(c.peak_normal_N) +
+               ", \"peak_time_s\": " + num(c.peak_time_s) + ", \"slide_m\": " + num(c.slide_m) +
+               ", \"damage_J\": " + num(c.damage_J) + ", \"loaded\": " + (c.loaded ? "true" : "false") + "}";
+  }
+  field("riser_contacts", records + (r.contacts.empty() ? "]" : "\n  ]"));
   field("wall_time_s", num(r.wall_time_s), true);
   return j + "}\n";
 }
@@ -144,6 +170,7 @@ CaseResult flyRecorded(const Model& model, RunOptions options, const std::string
   if (model.scene.release.strategy == "oracle") result.strategy = "oracle";
   writeEventsCsv(result, (std::filesystem::path(dir) / "events.csv").string());
   writeSummaryJson(result, model, (std::filesystem::path(dir) / "summary.json").string());
+  if (model.capsule_contact) writeContactsCsv(result, (std::filesystem::path(dir) / "contacts.csv").string());
   if (rows) *rows = static_cast<long>(series.rows());
   return result;
 }

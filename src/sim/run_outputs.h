@@ -15,6 +15,8 @@ void writeEventsCsv(const CaseResult& result, const std::string& path);
 // summary.json: the case record. Keys carry their units.
 std::string summaryJson(const CaseResult& result, const Model& model);
 void writeSummaryJson(const CaseResult& result, const Model& model, const std::string& path);
+// contacts.csv: one row per contact interval of a riser line's node on a zone of the capsule.
+void writeContactsCsv(const CaseResult& result, const std::string& path);
 // oracle.csv: one row per release time tried.
 void writeOracleCsv(const OracleResult& oracle, const std::string& path);
 void printSummaryTable(const CaseResult& result, const Model& model, std::ostream& out);

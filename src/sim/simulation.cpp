@@ -53,6 +53,23 @@ RiserParams riserParams(const ParachuteSpec& spec) {
   return RiserParams{spec.riser.length_m, spec.riser.stiffness_Npm, spec.riser.damping_Nspm, spec.riser.twist_arm_m};
 }
 
+// A riser of the parachute between body-fixed points, as a line when the scene says so. A line
+// starts in the bag at end B (the canopy's pack, or the main's bag) and pays out as it leaves.
+int addParachuteRiser(PhysicsWorld& world, int a, const Vec3& r_a, int b, const ParachuteSpec& spec) {
+  if (!spec.riser.line) return world.addRiser(a, r_a, b, Vec3::Zero(), riserParams(spec));
+  const RiserSpec::Line& l = *spec.riser.line;
+  RiserLineParams p;
+  p.riser = riserParams(spec);
+  p.segments = l.segments;
+  p.mass_per_length_kgpm = l.mass_per_length_kgpm;
+  p.radius_m = 0.5 * l.thickness_m;
+  p.friction = l.friction;
+  p.drag_diameter_m = l.drag_width_m;
+  p.drag_coefficient = l.drag_coefficient;
+  p.stowed = true;
+  return world.addRiserLine(a, r_a, b, Vec3::Zero(), p);
+}
+
 bool finite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
 
 }  // namespace
@@ -110,9 +127,19 @@ Simulation::Simulation(const Model& model, const RunOptions& options)
   capsule.velocity_mps = v_air + wind;
   capsule.omega_body_radps = init.rates_radps;
   m_capsule = m_world->addBody(capsule);
+  if (model.capsule_contact) {
+    // The surface is in the structural frame; the body's origin is the CG, its axes the same.
+    m_world->addContactShape(m_capsule, model.capsule_contact, -scene.vehicle.cg());
+    m_contacts = ContactRecorder(model.capsule_contact->zoneNames());
+  }
 
   buildCanopies();
   sampleCapsule();
+  if (!m_options.impose) m_options.impose = scene.impose;
+  if (m_options.impose && !isImposableEvent(m_options.impose->event)) {
+    throw std::invalid_argument("no event '" + m_options.impose->event + "' to impose a state at");
+  }
+  imposeAt("start");
 
   if (m_options.sink) {
     std::vector<std::string> names = {"t_s",      "alt_m",     "x_m",       "y_m",           "vx_mps",
@@ -214,8 +241,46 @@ double Simulation::time() const {
   return static_cast<double>(m_tick) * m_h;
 }
 
+bool isImposableEvent(const std::string& event) {
+  return event == "start" || event == "drogue_mortar" || event == "drogue_line_stretch" || event == "release" || event == "bag_extraction" ||
+         event == "main_line_stretch";
+}
+
 void Simulation::addEvent(const std::string& name, const std::string& subject, const std::string& detail) {
   m_result.events.push_back(Event{time(), name, subject, m_sample.altitude(), detail});
+}
+
+// Called as an event is about to happen, before anything is built or recorded for it, so that the
+// event proceeds from the imposed state (a bag leaves the turned capsule's attach point, the release
+// records the imposed angles).
+void Simulation::imposeAt(const std::string& event) {
+  if (m_options.impose && !m_imposed && m_options.impose->event == event) imposeState();
+}
+
+// The least rotation of the body that turns the freestream to the imposed angles: the body-axes
+// direction of the air-relative velocity moves from where it is to freestreamDirection(alpha, beta).
+void Simulation::imposeState() {
+  const ImposeSpec& want = *m_options.impose;
+  m_imposed = true;
+  const BodyState st = m_world->body(m_capsule);
+  const AirAngles now = airAnglesFromBodyVelocity(m_sample.air_velocity_body);
+  const double alpha = std::isnan(want.alpha_rad) ? now.alpha_rad : want.alpha_rad;
+  const double beta = std::isnan(want.beta_rad) ? now.beta_rad : want.beta_rad;
+  Quat q = st.orientation;
+  if (now.speed_mps > 0) {
+    const Vec3 from = freestreamDirection(alpha, beta), to = m_sample.air_velocity_body / now.speed_mps;
+    q = (st.orientation * Quat::FromTwoVectors(from, to)).normalized();
+  }
+  Vec3 rates = st.omega_body();
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isnan(want.rates_radps[i])) rates[i] = want.rates_radps[i];
+  }
+  m_world->setBodyState(m_capsule, q, st.velocity_mps, rates);
+  sampleCapsule();
+  addEvent("imposed_state", "", "alpha " + formatNumber(m_sample.alpha_rad * kRadToDeg) + " deg, beta " +
+                                    formatNumber(m_sample.beta_rad * kRadToDeg) + " deg, p q r " +
+                                    formatNumber(rates.x() * kRadToDeg) + " " + formatNumber(rates.y() * kRadToDeg) +
+                                    " " + formatNumber(rates.z() * kRadToDeg) + " deg/s");
 }
 
 void Simulation::sampleCapsule() {
@@ -244,6 +309,7 @@ void Simulation::sampleCapsule() {
 }
 
 void Simulation::fireMortar(Canopy& c) {
+  if (c.spec->kind == ParachuteKind::kDrogue) imposeAt("drogue_mortar");
   // The pack leaves the attach point at the mortar speed relative to the capsule; the capsule takes
   // the reaction impulse at the same point (momentum is conserved).
   const BodyState cap = m_world->body(m_capsule);
@@ -255,7 +321,7 @@ void Simulation::fireMortar(Canopy& c) {
   pack.velocity_mps = cap.pointVelocity(c.attach_body) + c.spec->mortar_speed_mps * dir;
   c.body = m_world->addBody(pack);
   m_world->applyImpulse(m_capsule, -pack.mass_kg * c.spec->mortar_speed_mps * dir, c.attach_body);
-  c.riser = m_world->addRiser(m_capsule, c.attach_body, c.body, Vec3::Zero(), riserParams(*c.spec));
+  c.riser = addParachuteRiser(*m_world, m_capsule, c.attach_body, c.body, *c.spec);
   c.phase = CanopyPhase::kDeploying;
   addEvent("mortar_fire", c.label);
   // A pilot's own lines are short: it starts inflating as it leaves the mortar.
@@ -266,6 +332,7 @@ void Simulation::fireMortar(Canopy& c) {
 }
 
 void Simulation::extractBag(Canopy& main) {
+  imposeAt("bag_extraction");
   Canopy& pilot = m_canopies[static_cast<size_t>(main.pilot)];
   const BodyState cap = m_world->body(m_capsule);
   BodyDesc bag;
@@ -276,8 +343,9 @@ void Simulation::extractBag(Canopy& main) {
   main.body = m_world->addBody(bag);
   // Re-rig: the pilot now pulls the bag; the main riser runs from the capsule to the bag.
   m_world->removeRiser(pilot.riser);
-  pilot.riser = m_world->addRiser(main.body, Vec3::Zero(), pilot.body, Vec3::Zero(), riserParams(*pilot.spec));
-  main.riser = m_world->addRiser(m_capsule, main.attach_body, main.body, Vec3::Zero(), riserParams(*main.spec));
+  m_contacts.closeRiser(pilot.label);
+  pilot.riser = addParachuteRiser(*m_world, main.body, Vec3::Zero(), pilot.body, *pilot.spec);
+  main.riser = addParachuteRiser(*m_world, m_capsule, main.attach_body, main.body, *main.spec);
   main.phase = CanopyPhase::kDeploying;
   addEvent("bag_extraction", main.label);
   if (m_result.bag_extraction_time_s < 0) {
@@ -298,9 +366,11 @@ void Simulation::commandRelease(sdr::ReleaseReason reason) {
 }
 
 void Simulation::releaseDrogues() {
+  imposeAt("release");
   for (Canopy& c : m_canopies) {
     if (c.spec->kind != ParachuteKind::kDrogue || c.riser < 0) continue;
     m_world->removeRiser(c.riser);
+    m_contacts.closeRiser(c.label);
     c.phase = CanopyPhase::kReleased;
   }
   const CapsuleSample& s = m_sample;
@@ -345,6 +415,8 @@ void Simulation::runSequence() {
       case CanopyPhase::kDeploying:
         // Line stretch: the riser reaches its length; the first stage starts filling.
         if (m_world->riser(c.riser).length_m >= c.spec->riser.length_m) {
+          if (c.spec->kind == ParachuteKind::kDrogue) imposeAt("drogue_line_stretch");
+          if (c.spec->kind == ParachuteKind::kMain) imposeAt("main_line_stretch");
           const BodyMotion st = m_world->motion(c.body);
           const Vec3 v_rel = st.velocity_mps - (m_model.wind.at(st.position_m.z()) + m_gust);
           c.inflation.start(t, v_rel.norm());
@@ -456,6 +528,8 @@ sdr::NavState Simulation::navigatedState() const {
 void Simulation::applyForces() {
   const double t = time();
   m_gust = m_turbulence->step(m_h, m_sample.airspeed_mps);
+  // Riser lines' nodes see the air at the capsule (they span tens of metres: the same air).
+  if (m_model.capsule_contact) m_world->setAir(m_sample.density_kgpm3, m_sample.wind_mean_mps + m_gust);
   // Capsule: table aerodynamics about the CG, from the air-relative velocity (eq. 7 in full).
   {
     // The capsule has not moved since it was sampled (a mortar's impulse changes only its
@@ -584,17 +658,28 @@ void Simulation::recordSnapshot() {
     r.label = canopy.label;
     r.active = canopy.riser >= 0 && m_world->riserActive(canopy.riser);
     r.rest_length_m = spec.riser.length_m;
+    r.line_m.clear();
+    r.segment_tension_N.clear();
+    r.touching.clear();
     if (r.active) {
       const RiserState st = m_world->riser(canopy.riser);
       r.end_a_m = st.end_a_m;
       r.end_b_m = st.end_b_m;
       r.tension_N = st.tension_N;
       r.taut = st.taut;
+      if (m_world->isLine(canopy.riser)) {
+        RiserLineState line = m_world->riserLine(canopy.riser);
+        r.touching.assign(line.points_m.size(), 0);
+        for (const NodeContact& touch : line.contacts) r.touching[static_cast<size_t>(touch.node)] = 1;
+        r.line_m = std::move(line.points_m);
+        r.segment_tension_N = std::move(line.tension_N);
+      }
     } else {
       r.tension_N = 0;
       r.taut = false;
     }
   }
+  s.contact_zones = m_contacts.loadedZones();
   m_options.snapshots->snapshot(s);
 }
 
@@ -637,6 +722,7 @@ void Simulation::finish(Outcome outcome, const std::string& diagnostic) {
   m_result.apex_forward = m_result.release_time_s >= 0 && m_result.min_alpha_total_deg < 90.0;
   m_result.peak_tension.clear();
   for (const Canopy& c : m_canopies) m_result.peak_tension.push_back({c.label, c.peak_tension_N, c.peak_tension_time_s});
+  m_contacts.writeInto(m_result);
   addEvent("end", "", diagnostic);
 }
 
@@ -664,10 +750,18 @@ void Simulation::step() {
   applyForces();
   m_world->step(m_h);
   ++m_tick;
+  if (m_model.capsule_contact) recordContacts();
   sampleCapsule();
   if (!checkState()) return;
   updateMetrics();
   if (m_sample.altitude() <= 0.0) finish(Outcome::kCompleted, "reached the sea surface");
+}
+
+void Simulation::recordContacts() {
+  for (const Canopy& c : m_canopies) {
+    if (c.riser < 0 || !m_world->riserActive(c.riser) || !m_world->isLine(c.riser)) continue;
+    m_contacts.update(time(), m_h, c.label, m_world->riserLine(c.riser), m_capsule, c.spec->riser.line->contact_threshold_N);
+  }
 }
 
 void Simulation::runToBranch() {

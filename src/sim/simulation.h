@@ -3,6 +3,8 @@
 //   sample truth -> sequence and release logic -> forces -> physics step -> metrics, record, checks
 // and a case record at the end.
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,7 @@
 #include "sdr/strategy.h"
 #include "sim/capsule_sample.h"
 #include "sim/case_result.h"
+#include "sim/contact_recorder.h"
 #include "sim/flight_phase.h"
 #include "sim/model.h"
 #include "sim/snapshot_sink.h"
@@ -42,7 +45,17 @@ struct RunOptions {
   // Analysis (oracle trials): end the run at main first-stage inflation, where the minimum total
   // angle of attack of eq. 32 is final; what comes after is not flown.
   bool end_at_main_inflation = false;
+  // Analysis (stress sweeps, issue 7): at the first `event`, set the capsule's air angles and body
+  // rates to these values (NaN keeps the present one), turning it by the least rotation that gives
+  // the angles and keeping its position and velocity. Events: "start", "drogue_mortar" (the first
+  // drogue's, before it fires), "drogue_line_stretch",
+  // "release" (physical), "bag_extraction" (the first main bag), "main_line_stretch" (the first).
+  // Unset: the scene's <impose>, if any.
+  std::optional<ImposeSpec> impose;
 };
+
+// The events ImposedState knows.
+bool isImposableEvent(const std::string& event);
 
 class Simulation {
  public:
@@ -94,6 +107,9 @@ class Simulation {
   void requireBranchPoint() const;
   void adoptFlightSoftware();
   void countFrames();
+  void recordContacts();
+  void imposeAt(const std::string& event);
+  void imposeState();
   bool windowOpeningDue() const;
   sdr::NavState navigatedState() const;
   void buildCanopies();
@@ -137,6 +153,8 @@ class Simulation {
   CapsuleSample m_sample;
   Vec3 m_gust = Vec3::Zero();
   CaseResult m_result;
+  ContactRecorder m_contacts;  // riser lines' touches on the capsule
+  bool m_imposed = false;
   std::vector<double> m_row;  // reused recording buffer
   render::Snapshot m_snapshot;  // reused snapshot buffer
 };

@@ -28,15 +28,7 @@ double sampledDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& 
 CapsuleZones shippedCapsule() {
   const MeshAsset mesh = loadMesh(std::string(CHUTESIM_SOURCE_DIR) + "/assets/mesh/capsule.obj", SourceLoc{});
   std::vector<ZoneTriangles> zones;
-  for (const MeshZone& z : mesh.zones) {
-    ZoneTriangles t;
-    t.name = z.name;
-    for (const auto& tri : z.triangles) {
-      t.triangles.push_back({z.vertices[static_cast<size_t>(tri[0])], z.vertices[static_cast<size_t>(tri[1])],
-                             z.vertices[static_cast<size_t>(tri[2])]});
-    }
-    zones.push_back(std::move(t));
-  }
+  for (const MeshZone& z : mesh.zones) zones.push_back(zoneTriangles(z.name, z.vertices, z.triangles));
   return CapsuleZones(std::move(zones));
 }
 

@@ -38,6 +38,10 @@ std::string fingerprint(const Simulation& sim) {
   f += std::string(r.apex_forward ? "apex" : "-") + (r.main_inflation_reached ? " main\n" : " no-main\n");
   for (const RiserPeak& p : r.peak_tension) f += p.name + " " + hex(p.tension_N) + " " + hex(p.time_s) + "\n";
   for (const Event& e : r.events) f += hex(e.t_s) + " " + e.name + " " + e.subject + " " + hex(e.altitude_m) + " " + e.detail + "\n";
+  for (const ContactInterval& c : r.contact_intervals) {
+    f += c.riser + " " + std::to_string(c.node) + " " + c.zone + " " + hex(c.start_s) + " " + hex(c.end_s) + " " +
+         hex(c.peak_normal_N) + " " + hex(c.slide_m) + " " + hex(c.damage_J) + " " + hex(c.point_m.x()) + "\n";
+  }
   const CapsuleSample& s = sim.sample();
   for (double x : {s.position_m.x(), s.position_m.y(), s.position_m.z(), s.velocity_mps.x(), s.velocity_mps.y(),
                    s.velocity_mps.z(), s.attitude.w(), s.attitude.x(), s.attitude.y(), s.attitude.z(),
@@ -75,9 +79,9 @@ Simulation rideToBranch(const Model& model, std::uint64_t seed) {
   return ride;
 }
 
-void checkRide(const Model& model, std::uint64_t seed) {
+void checkRide(const Model& model, std::uint64_t seed, const std::vector<std::string>& strategies = kStrategies) {
   const Simulation ride = rideToBranch(model, seed);
-  for (const std::string& s : kStrategies) {
+  for (const std::string& s : strategies) {
     CAPTURE(s);
     CHECK(branched(ride.branch(s)) == straight(model, seed, s));
   }
@@ -121,6 +125,13 @@ TEST_CASE("shared ride: a case that ends before its branch point ends the same i
   const Simulation ride = rideToBranch(model, 2);
   CHECK(ride.finished());
   CHECK(ride.branch("baseline").result().outcome == Outcome::kTimedOut);
+}
+
+TEST_CASE("shared ride: riser lines touching the capsule branch bit for bit (their state is the project's own)") {
+  // The apex-forward stress scene: riser lines on every parachute, the mains dragged across the bay
+  // after the branch; the fingerprint includes every contact interval.
+  const Model model = buildModel(test::shippedScene("stress/apex_forward_bag_extraction.xml"));
+  checkRide(model, 2, {"time", "predictor"});
 }
 
 TEST_CASE("shared ride: misuse is refused") {

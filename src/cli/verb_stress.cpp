@@ -1,0 +1,104 @@
+// chutesim stress SCENE --grid NAME=lo:hi:step [--grid ...] [--event E] [--cases N] [--seed S]
+//                       [--threads T] [--out DIR] [--resume] [--no-plots]
+// A riser-contact sweep (issue 7): the capsule's air angles and rates imposed at an event over a
+// grid, each point flown for N dispersed cases with riser lines touching the capsule; the folder
+// holds stress.json, runs.csv, contacts.csv, grid.csv and, drawn by tools/plot_stress.py, the
+// contact map on the unwrapped capsule and the damage heat map over the grid.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <stdexcept>
+#include <thread>
+
+#include "cli/arguments.h"
+#include "cli/child_process.h"
+#include "cli/progress_bar.h"
+#include "cli/verbs.h"
+#include "mc/stress_sweep.h"
+#include "scene/scenario_reader.h"
+
+namespace chutesim::cli {
+namespace {
+
+std::string stressPlotScript() {
+  if (const char* env = std::getenv("CHUTESIM_STRESS_PLOT_SCRIPT")) return env;
+  return std::string(CHUTESIM_TOOLS_DIR) + "/plot_stress.py";
+}
+
+}  // namespace
+
+int verbStress(const Args& args) {
+  const std::vector<OptionDecl> decls = {
+      {"grid", true, "NAME=lo:hi:step or NAME=v1,v2,...; NAME: alpha_deg beta_deg p_dps q_dps r_dps (repeat for more axes)", true},
+      {"event", true, "when the grid's state is imposed: start, drogue_mortar, drogue_line_stretch, release, bag_extraction, main_line_stretch (default: the scene's <impose>, else release)"},
+      {"cases", true, "dispersed cases per grid point (default 1; case k is the same draw at every point)"},
+      {"seed", true, "sweep seed (default 1)"},
+      {"threads", true, "worker threads (default: the cores of the machine)"},
+      {"out", true, "sweep folder (default out/stress)"},
+      {"resume", false, "keep the finished runs of an interrupted sweep in --out and fly the rest"},
+      {"no-plots", false, "write the CSV files only (no Python)"},
+      {"help", false, "this text"},
+  };
+  const Arguments a(args, decls);
+  if (a.has("help")) {
+    std::cout << "usage: chutesim stress SCENE --grid NAME=lo:hi:step [--grid ...] [--event E] [--cases N]\n"
+                 "                       [--seed S] [--threads T] [--out DIR] [--resume] [--no-plots]\n\n"
+                 "Sweeps the capsule's attitude and rates, imposed at EVENT, over a grid, with the scene's riser\n"
+                 "lines (<riser><line/></riser>) touching the capsule. Each grid point flies N cases dispersed as\n"
+                 "in a campaign. DIR gets stress.json, runs.csv (one row per point and case), contacts.csv (one\n"
+                 "row per contact interval: riser, node, zone, place on the capsule, peak normal force, slide,\n"
+                 "damage), grid.csv (per point) and plots/contact_map.png, plots/damage_grid.png.\n\n"
+              << optionsHelp(decls);
+    return 0;
+  }
+  if (a.positional().size() != 1) throw UsageError{"needs exactly one SCENE"};
+  mc::StressOptions o;
+  try {
+    for (const std::string& g : a.values("grid")) o.grid.push_back(mc::parseGridAxis(g));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError{e.what()};
+  }
+  if (o.grid.empty()) throw UsageError{"needs at least one --grid NAME=lo:hi:step"};
+  o.cases_per_point = static_cast<long>(a.unsignedValue("cases", 1));
+  if (o.cases_per_point < 1 || o.cases_per_point > 100000) throw UsageError{"--cases must be 1 to 100,000"};
+  o.seed = a.unsignedValue("seed", 1);
+  o.threads = static_cast<int>(a.unsignedValue("threads", std::max(1u, std::thread::hardware_concurrency())));
+  if (o.threads < 1 || o.threads > 256) throw UsageError{"--threads must be 1 to 256"};
+  o.out_dir = a.value("out").value_or("out/stress");
+  o.resume = a.has("resume");
+  const ScenarioSpec scene = readScenario(a.positional()[0]);
+  o.event = a.value("event").value_or(scene.impose ? scene.impose->event : "release");
+
+  ProgressBar bar("stress");
+  const auto start = std::chrono::steady_clock::now();
+  mc::StressReport report;
+  try {
+    report = mc::runStress(scene, o, [&bar](long done, long total) { bar.update(static_cast<int>(done), static_cast<int>(total)); });
+  } catch (const std::invalid_argument& e) {
+    throw UsageError{e.what()};
+  }
+  bar.finish();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "chutesim stress: " << a.positional()[0] << "  " << report.points << " grid points x " << o.cases_per_point
+            << " cases at " << o.event << "; " << report.runs_written << " runs flown, " << report.runs_resumed
+            << " resumed, " << report.failures << " failed\n";
+  char line[200];
+  std::snprintf(line, sizeof line, "  %.1f s wall on %d threads, %.2f runs/s, %.2f us per physics step per thread\n", wall,
+                o.threads, static_cast<double>(report.runs_written) / std::max(wall, 1e-9),
+                report.steps > 0 ? 1e6 * wall * o.threads / static_cast<double>(report.steps) : 0.0);
+  std::cout << line;
+  const std::filesystem::path out(o.out_dir);
+  std::cout << "wrote " << (out / "runs.csv").string() << ", contacts.csv, grid.csv, stress.json\n";
+  if (a.has("no-plots")) return 0;
+  const int rc = runProgram({plotPython(), stressPlotScript(), out.string()});
+  if (rc != 0) {
+    std::cerr << "chutesim stress: the plot script failed (exit " << rc << "); the CSV files are complete\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace chutesim::cli

@@ -1,0 +1,465 @@
+#include "physics/capsule_contact_shape.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace chutesim {
+
+namespace {
+
+// The zones a query reports, in zoneNames() order.
+enum Zone { kHeatShield, kBackshell, kForwardBayCover, kTunnelHatch, kAttachFittings, kRcsPitch, kRcsYaw };
+const std::array<const char*, 7> kZoneNames = {"heat_shield",    "backshell", "forward_bay_cover", "tunnel_hatch",
+                                               "attach_fittings", "rcs_pitch", "rcs_yaw"};
+const char* const kMarker = "apex_side_marker";  // part of the backshell
+
+// Tolerances of the construction, m unless stated. The mesh's vertices are written to 1e-6 m.
+// A profile point this near the line through its neighbours is on it (well above the vertices'
+// rounding, well below the sagitta between the heat shield's rings, about 2e-4 m).
+constexpr double kCollinear_m = 1e-5;
+// Every vertex of a revolved group lies this near its profile's hull (the vertices scatter by the
+// rounding, the hull drops points kCollinear_m from its edges; a dropped ring of the heat shield
+// would be 2e-4 m in).
+constexpr double kOnHull_m = 1e-4;
+// Stations along a profile edge nearer than this are one (the rounding scatters a ring's vertices).
+constexpr double kMinEdge_m = 1e-4;
+// A profile edge is surface where its midpoint, on a meridian of mesh vertices, is this near a
+// mesh triangle; anywhere else (the axis, the faces where two pieces meet) it is some 5 cm or more
+// away (the cone's top, under the bay cover's 6 cm ring, is the nearest).
+constexpr double kOnMesh_m = 1e-4;
+// Two box triangles are on one plane when their normals' dot product is within this of 1 (the
+// rounding tilts a 0.1 m face by some 1e-5 rad) and their offsets within kSameOffset_m.
+constexpr double kSamePlane = 1e-6;
+constexpr double kSameOffset_m = 1e-5;
+// A box's face normals are orthogonal to within this (cosine).
+constexpr double kOrthogonal = 1e-3;
+// Nearer than this to the axis, a point's radial direction is taken as +y; nearer than this to
+// its nearest surface point, the normal is that edge's.
+constexpr double kTiny_m = 1e-9;
+
+using Vec2 = Eigen::Vector2d;
+
+double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+std::string quoted(const std::string& name) { return "'" + name + "'"; }
+
+// The group named `name`, which must have triangles.
+const ZoneTriangles& needGroup(const std::vector<ZoneTriangles>& groups, const char* name) {
+  for (const ZoneTriangles& g : groups) {
+    if (g.name != name) continue;
+    if (g.triangles.empty()) {
+      throw std::invalid_argument("capsule contact shape: mesh group " + quoted(name) + " has no triangles");
+    }
+    return g;
+  }
+  throw std::invalid_argument("capsule contact shape: no mesh group " + quoted(name));
+}
+
+const ZoneTriangles* optionalGroup(const std::vector<ZoneTriangles>& groups, const char* name) {
+  for (const ZoneTriangles& g : groups) {
+    if (g.name == name && !g.triangles.empty()) return &g;
+  }
+  return nullptr;
+}
+
+Vec2 halfPlane(const Vec3& v) { return Vec2(v.x(), std::sqrt(v.y() * v.y() + v.z() * v.z())); }
+
+// The convex hull of `points` (Andrew's monotone chain), clockwise in the (x, rho) plane (up the
+// nose first, with x to the right and rho up) from its lowest-x, lowest-rho point. Points within
+// kCollinear_m of the line through their neighbours are dropped.
+std::vector<Vec2> convexHullClockwise(std::vector<Vec2> points) {
+  std::sort(points.begin(), points.end(),
+            [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  // Whether b turns left of o -> a by more than the tolerance.
+  const auto leftTurn = [](const Vec2& o, const Vec2& a, const Vec2& b) {
+    return cross2(a - o, b - o) > kCollinear_m * (b - o).norm();
+  };
+  std::vector<Vec2> hull;
+  const auto chain = [&](auto begin, auto end, size_t floor) {
+    for (auto it = begin; it != end; ++it) {
+      while (hull.size() >= floor + 2 && !leftTurn(hull[hull.size() - 2], hull.back(), *it)) hull.pop_back();
+      hull.push_back(*it);
+    }
+  };
+  chain(points.begin(), points.end(), 0);  // lower chain, left to right
+  const size_t lower = hull.size() - 1;
+  chain(points.rbegin() + 1, points.rend(), lower);  // upper chain, right to left
+  hull.pop_back();                                   // the first point again
+  // Counter-clockwise from the first point; reverse all but it.
+  std::reverse(hull.begin() + 1, hull.end());
+  return hull;
+}
+
+}  // namespace
+
+CapsuleContactShape::CapsuleContactShape(const std::vector<ZoneTriangles>& groups)
+    : m_zone_names(kZoneNames.begin(), kZoneNames.end()) {
+  const ZoneTriangles& heat_shield = needGroup(groups, kZoneNames[kHeatShield]);
+  const ZoneTriangles& backshell = needGroup(groups, kZoneNames[kBackshell]);
+  const ZoneTriangles& bay_cover = needGroup(groups, kZoneNames[kForwardBayCover]);
+  const ZoneTriangles& tunnel = needGroup(groups, kZoneNames[kTunnelHatch]);
+  const ZoneTriangles* marker = optionalGroup(groups, kMarker);
+  std::array<const ZoneTriangles*, 3> box_groups{};
+  for (int z = kAttachFittings; z <= kRcsYaw; ++z) box_groups[size_t(z - kAttachFittings)] = &needGroup(groups, kZoneNames[size_t(z)]);
+
+  // The hull's triangles alone classify the profile's edges (the boxes would shadow the shell).
+  std::vector<const ZoneTriangles*> body = {&heat_shield, &backshell};
+  if (marker) body.push_back(marker);
+  std::vector<ZoneTriangles> hull_groups;
+  for (const ZoneTriangles* g : body) hull_groups.push_back(*g);
+  hull_groups.push_back(bay_cover);
+  hull_groups.push_back(tunnel);
+  const CapsuleZones hull(std::move(hull_groups));
+
+  // Sample the edges on the meridian of the body's widest vertex: the mesh's rings share their
+  // azimuths, so on it the mesh's facets pass through the profile (elsewhere they cut inside it).
+  Vec3 widest = Vec3::Zero();
+  for (const ZoneTriangles* g : body) {
+    for (const auto& t : g->triangles) {
+      for (const Vec3& v : t) {
+        if (halfPlane(v).y() > halfPlane(widest).y()) widest = v;
+      }
+    }
+  }
+  const double azimuth = std::atan2(widest.z(), widest.y());
+
+  // One piece per part of the profile that is convex: the forward bay cover's ring stands on the
+  // top of the cone (a concave corner), and the tunnel on its disc (another).
+  std::vector<Vec2> outline = addRevolvedPiece(body, "mesh groups 'heat_shield' and 'backshell'", hull, azimuth);
+  for (const ZoneTriangles* g : {&bay_cover, &tunnel}) {
+    const std::vector<Vec2> more = addRevolvedPiece({g}, "mesh group " + quoted(g->name), hull, azimuth);
+    outline.insert(outline.end(), more.begin(), more.end());
+  }
+  for (Edge& e : m_edges) {
+    e.meridian0 = m_meridian_length;
+    m_meridian_length += e.length;
+  }
+
+  for (size_t i = 0; i < box_groups.size(); ++i) addBoxes(*box_groups[i], kAttachFittings + static_cast<int>(i));
+
+  // The bounding sphere: about the middle of the pieces' extent, out to the farthest point of
+  // each profile vertex's circle and each box corner.
+  Vec3 lo(1e300, 1e300, 1e300), hi = -lo;
+  for (const Vec2& v : outline) {
+    lo = lo.cwiseMin(Vec3(v.x(), -v.y(), -v.y()));
+    hi = hi.cwiseMax(Vec3(v.x(), v.y(), v.y()));
+  }
+  for (const Box& b : m_boxes) {
+    lo = lo.cwiseMin(b.centre - Vec3::Constant(b.radius));
+    hi = hi.cwiseMax(b.centre + Vec3::Constant(b.radius));
+  }
+  m_bound_centre = 0.5 * (lo + hi);
+  const double off_axis = std::hypot(m_bound_centre.y(), m_bound_centre.z());
+  for (const Vec2& v : outline) {
+    m_bound_radius = std::max(m_bound_radius, std::hypot(v.x() - m_bound_centre.x(), v.y() + off_axis));
+  }
+  for (const Box& b : m_boxes) m_bound_radius = std::max(m_bound_radius, (b.centre - m_bound_centre).norm() + b.radius);
+}
+
+// The profile is the convex hull of the groups' vertices in the (x, rho) plane, closed along the
+// axis (from the lowest to the highest x of the vertices). Each hull edge is cut at the mesh's stations on it (where the forward bay disc meets the
+// tunnel, say); each cut is surface if mesh triangles lie on it, with the zone of the nearest
+// triangle, and consecutive cuts of one edge alike are joined again.
+std::vector<CapsuleContactShape::Vec2> CapsuleContactShape::addRevolvedPiece(
+    const std::vector<const ZoneTriangles*>& groups, const std::string& what, const CapsuleZones& hull,
+    double azimuth_rad) {
+  std::vector<Vec2> points;
+  for (const ZoneTriangles* g : groups) {
+    for (const auto& t : g->triangles) {
+      for (const Vec3& v : t) points.push_back(halfPlane(v));
+    }
+  }
+  const auto [x_lo, x_hi] = std::minmax_element(points.begin(), points.end(),
+                                                [](const Vec2& a, const Vec2& b) { return a.x() < b.x(); });
+  const Vec2 axis_lo(x_lo->x(), 0), axis_hi(x_hi->x(), 0);
+  points.push_back(axis_lo);
+  points.push_back(axis_hi);
+  const std::vector<Vec2> polygon = convexHullClockwise(points);
+  double area2 = 0;
+  for (size_t i = 0; i < polygon.size(); ++i) area2 += cross2(polygon[i], polygon[(i + 1) % polygon.size()]);
+  if (polygon.size() < 3 || !(-area2 > kCollinear_m)) {  // clockwise: negative area
+    throw std::invalid_argument("capsule contact shape: " + what + " span no area about the x axis");
+  }
+
+  const Vec3 e_rho(0, std::cos(azimuth_rad), std::sin(azimuth_rad));
+  const auto zoneOf = [&](int hull_zone) {
+    const std::string& name = hull.name(hull_zone);
+    if (name == kMarker) return static_cast<int>(kBackshell);
+    return static_cast<int>(std::find(m_zone_names.begin(), m_zone_names.end(), name) - m_zone_names.begin());
+  };
+
+  Piece piece;
+  piece.first_edge = m_edges.size();
+  Vec2 lo = polygon.front(), hi = lo;
+  for (size_t i = 0; i < polygon.size(); ++i) {
+    const Vec2 a = polygon[i], b = polygon[(i + 1) % polygon.size()];
+    lo = lo.cwiseMin(a);
+    hi = hi.cwiseMax(a);
+    const double length = (b - a).norm();
+    if (!(length > 0)) continue;  // a repeated vertex bounds nothing
+    const Vec2 u = (b - a) / length;
+    const Vec2 n(-u.y(), u.x());  // outward, the polygon being clockwise
+    piece.lines.push_back({n, n.dot(a)});
+
+    // The stations on this edge (a ring's vertices, scattered by rounding, make one), then the
+    // cuts between them.
+    std::vector<double> inner;
+    for (const Vec2& v : points) {
+      const double t = (v - a).dot(u);
+      if (std::abs(cross2(u, v - a)) <= kCollinear_m && t > kMinEdge_m && t < length - kMinEdge_m) inner.push_back(t);
+    }
+    std::sort(inner.begin(), inner.end());
+    std::vector<double> stations = {0.0};
+    for (double t : inner) {
+      if (t - stations.back() >= kMinEdge_m) stations.push_back(t);
+    }
+    stations.push_back(length);
+
+    double from = 0;
+    int run_zone = -1;
+    bool run_surface = false;
+    const auto closeRun = [&](double to) {
+      if (run_surface) m_edges.push_back({a + from * u, u, n, to - from, 0.0, run_zone});
+    };
+    for (size_t k = 0; k + 1 < stations.size(); ++k) {
+      const Vec2 mid = a + 0.5 * (stations[k] + stations[k + 1]) * u;
+      const CapsuleZones::Hit h = hull.nearest(Vec3(mid.x(), 0, 0) + mid.y() * e_rho);
+      const bool surface = h.distance_m < kOnMesh_m;
+      const int zone = zoneOf(h.zone);
+      if (k == 0 || surface != run_surface || (surface && zone != run_zone)) {
+        if (k > 0) closeRun(stations[k]);
+        from = stations[k];
+        run_zone = zone;
+        run_surface = surface;
+      }
+    }
+    closeRun(length);
+  }
+  piece.end_edge = m_edges.size();
+  // On a convex profile every vertex of the surface lies on the hull; one inside it means the
+  // hull would fill in a hollow of the mesh.
+  double hollow = 0;
+  for (const Vec2& v : points) {
+    double outside = -1e300;
+    for (const Line& l : piece.lines) outside = std::max(outside, l.n.dot(v) - l.offset);
+    hollow = std::max(hollow, -outside);
+  }
+  if (hollow > kOnHull_m) {
+    throw std::invalid_argument("capsule contact shape: the profile of " + what + " is not convex (a vertex lies " +
+                                std::to_string(hollow) + " m inside its hull)");
+  }
+  if (piece.end_edge == piece.first_edge) {
+    throw std::invalid_argument("capsule contact shape: no profile edge of " + what + " lies on the mesh");
+  }
+  piece.centre = 0.5 * (lo + hi);
+  for (const Vec2& v : polygon) piece.radius = std::max(piece.radius, (v - piece.centre).norm());
+  m_pieces.push_back(std::move(piece));
+  return polygon;
+}
+
+// A box group's triangles fall into closed boxes, the sets of triangles that share vertices. Each
+// box's distinct face planes (outward by the counter-clockwise winding) must be three opposite
+// pairs at right angles; the box's axes are those pairs' normals, made exactly orthonormal, and
+// its extent along each is that of its vertices.
+void CapsuleContactShape::addBoxes(const ZoneTriangles& group, int zone) {
+  const auto& tris = group.triangles;
+  std::vector<size_t> root(tris.size());
+  std::iota(root.begin(), root.end(), size_t{0});
+  const auto rootOf = [&](size_t i) {
+    while (root[i] != i) i = root[i] = root[root[i]];
+    return i;
+  };
+  for (size_t i = 0; i < tris.size(); ++i) {
+    for (size_t j = i + 1; j < tris.size(); ++j) {
+      bool shared = false;
+      for (const Vec3& v : tris[i]) {
+        for (const Vec3& w : tris[j]) shared = shared || v == w;
+      }
+      if (shared) root[rootOf(i)] = rootOf(j);
+    }
+  }
+  std::vector<size_t> clusters;
+  for (size_t i = 0; i < tris.size(); ++i) {
+    if (std::find(clusters.begin(), clusters.end(), rootOf(i)) == clusters.end()) clusters.push_back(rootOf(i));
+  }
+
+  for (size_t c = 0; c < clusters.size(); ++c) {
+    const std::string where = "capsule contact shape: mesh group " + quoted(group.name) + ": box " + std::to_string(c + 1) +
+                              " of " + std::to_string(clusters.size());
+    std::vector<std::pair<Vec3, double>> planes;  // outward unit normal, offset (m)
+    std::vector<Vec3> corners;
+    for (size_t i = 0; i < tris.size(); ++i) {
+      if (rootOf(i) != clusters[c]) continue;
+      const auto& t = tris[i];
+      corners.insert(corners.end(), t.begin(), t.end());
+      const Vec3 cross = (t[1] - t[0]).cross(t[2] - t[0]);
+      if (!(cross.norm() > 0)) continue;  // a degenerate triangle bounds nothing
+      const Vec3 n = cross.normalized();
+      const bool known = std::any_of(planes.begin(), planes.end(), [&](const auto& p) {
+        return p.first.dot(n) > 1 - kSamePlane && std::abs(p.second - n.dot(t[0])) < kSameOffset_m;
+      });
+      if (!known) planes.emplace_back(n, n.dot(t[0]));
+    }
+    if (planes.size() != 6) {
+      throw std::invalid_argument(where + " is not a closed box (" + std::to_string(planes.size()) + " face planes)");
+    }
+    std::vector<Vec3> axes;
+    std::vector<bool> paired(planes.size(), false);
+    for (size_t i = 0; i < planes.size(); ++i) {
+      if (paired[i]) continue;
+      for (size_t j = i + 1; j < planes.size(); ++j) {
+        if (!paired[j] && planes[i].first.dot(planes[j].first) < -1 + kSamePlane) {
+          paired[i] = paired[j] = true;
+          axes.push_back((planes[i].first - planes[j].first).normalized());
+          break;
+        }
+      }
+    }
+    if (axes.size() != 3 || std::abs(axes[0].dot(axes[1])) > kOrthogonal || std::abs(axes[0].dot(axes[2])) > kOrthogonal ||
+        std::abs(axes[1].dot(axes[2])) > kOrthogonal) {
+      throw std::invalid_argument(where + " is not a box (its faces are not three opposite pairs at right angles)");
+    }
+    Box box;
+    box.zone = zone;
+    const Vec3 a1 = (axes[1] - axes[1].dot(axes[0]) * axes[0]).normalized();
+    box.axes.col(0) = axes[0];
+    box.axes.col(1) = a1;
+    box.axes.col(2) = axes[0].cross(a1);
+    Vec3 lo = box.axes.transpose() * corners.front(), hi = lo;
+    for (const Vec3& v : corners) {
+      lo = lo.cwiseMin(box.axes.transpose() * v);
+      hi = hi.cwiseMax(box.axes.transpose() * v);
+    }
+    box.centre = box.axes * (0.5 * (lo + hi));
+    box.half = 0.5 * (hi - lo);
+    box.radius = box.half.norm();
+    m_boxes.push_back(box);
+  }
+}
+
+// The nearest surface edge over the pieces, and whether q is inside one of them. A piece whose
+// bounding circle is farther than the best edge so far holds neither q nor a nearer edge.
+CapsuleContactShape::ProfileHit CapsuleContactShape::nearestOnProfile(const Vec2& q) const {
+  ProfileHit hit;
+  for (const Piece& piece : m_pieces) {
+    const double reach = (q - piece.centre).norm() - piece.radius;
+    if (reach > 0 && reach * reach >= hit.dist2) continue;
+    if (!hit.inside) {
+      hit.inside = std::all_of(piece.lines.begin(), piece.lines.end(),
+                               [&](const Line& l) { return l.n.dot(q) <= l.offset; });
+    }
+    for (size_t i = piece.first_edge; i < piece.end_edge; ++i) {
+      const Edge& e = m_edges[i];
+      const Vec2 d = q - e.a;
+      const double t = std::clamp(d.dot(e.u), 0.0, e.length);
+      const double d2 = (d - t * e.u).squaredNorm();
+      if (d2 < hit.dist2) {
+        hit.dist2 = d2;
+        hit.edge = &e;
+        hit.t = t;
+      }
+    }
+  }
+  return hit;
+}
+
+// In the (x, rho) plane the revolved surface is exact: the nearest point of a surface of revolution
+// lies in p's meridian plane. The 2D normal is the edge's where the nearest point is inside the edge,
+// else the direction between p and the vertex; e_rho maps it back.
+ContactQuery CapsuleContactShape::query(const Vec3& p) const {
+  const double rho = std::sqrt(p.y() * p.y() + p.z() * p.z());
+  const Vec3 e_rho = rho > kTiny_m ? Vec3(0, p.y() / rho, p.z() / rho) : Vec3(Vec3::UnitY());
+  const Vec2 q(p.x(), rho);
+  const ProfileHit hit = nearestOnProfile(q);
+  const Edge& e = *hit.edge;
+  const double dist = std::sqrt(hit.dist2);
+  const Vec2 nearest = e.a + hit.t * e.u;
+  const bool at_vertex = hit.t <= 0 || hit.t >= e.length;
+  const Vec2 n = at_vertex && dist > kTiny_m ? Vec2((hit.inside ? nearest - q : q - nearest) / dist) : e.n;
+
+  ContactQuery best;
+  best.distance_m = hit.inside ? -dist : dist;
+  best.normal = Vec3(n.x(), 0, 0) + n.y() * e_rho;
+  best.point_m = Vec3(nearest.x(), 0, 0) + nearest.y() * e_rho;
+  best.zone = e.zone;
+  for (const Box& box : m_boxes) {
+    // No point of the box is nearer than its bounding sphere, nor deeper than its radius.
+    const double reach = box.radius + best.distance_m;
+    if (reach <= 0 || (p - box.centre).squaredNorm() >= reach * reach) continue;
+    queryBox(box, p, best);
+  }
+  return best;
+}
+
+// In the box's axes: inside, the nearest face (the largest of the three excesses |l| - half);
+// outside, the clamped point.
+void CapsuleContactShape::queryBox(const Box& box, const Vec3& p, ContactQuery& best) {
+  const Vec3 local = box.axes.transpose() * (p - box.centre);
+  const Vec3 excess = local.cwiseAbs() - box.half;
+  int face = 0;
+  const double deepest = excess.maxCoeff(&face);
+  if (deepest <= 0) {
+    if (deepest >= best.distance_m) return;
+    best.distance_m = deepest;
+    best.normal = local[face] >= 0 ? Vec3(box.axes.col(face)) : Vec3(-box.axes.col(face));
+    best.point_m = p - deepest * best.normal;
+    best.zone = box.zone;
+    return;
+  }
+  const Vec3 nearest = box.centre + box.axes * local.cwiseMax(-box.half).cwiseMin(box.half);
+  const Vec3 away = p - nearest;
+  const double dist = away.norm();  // >= the largest excess, > 0
+  if (dist >= best.distance_m) return;
+  best.distance_m = dist;
+  best.normal = away / dist;
+  best.point_m = nearest;
+  best.zone = box.zone;
+}
+
+CapsuleContactShape::SurfaceCoord CapsuleContactShape::coordOf(const Vec3& p, const ProfileHit& hit) const {
+  SurfaceCoord c;
+  if (p.y() != 0 || p.z() != 0) {
+    c.azimuth_deg = std::atan2(p.z(), p.y()) * kRadToDeg;
+    if (c.azimuth_deg <= -180) c.azimuth_deg = 180;  // atan2(-0, -y) is -180: the range is (-180, 180]
+  }
+  c.meridian_m = hit.edge->meridian0 + hit.t;
+  return c;
+}
+
+CapsuleContactShape::SurfaceCoord CapsuleContactShape::unwrap(const Vec3& p) const {
+  return coordOf(p, nearestOnProfile(halfPlane(p)));
+}
+
+std::vector<CapsuleContactShape::Band> CapsuleContactShape::bands() const {
+  std::vector<Band> out;
+  for (const Edge& e : m_edges) {
+    const std::string& zone = m_zone_names[static_cast<size_t>(e.zone)];
+    if (out.empty() || out.back().zone != zone) out.push_back({zone, e.meridian0, e.meridian0});
+    out.back().to_m = e.meridian0 + e.length;
+  }
+  return out;
+}
+
+std::vector<CapsuleContactShape::Feature> CapsuleContactShape::features() const {
+  std::vector<Feature> out;
+  for (const Box& box : m_boxes) {
+    Feature f;
+    f.zone = m_zone_names[static_cast<size_t>(box.zone)];
+    f.centre = unwrap(box.centre);
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vec3 signs(corner & 1 ? 1 : -1, corner & 2 ? 1 : -1, corner & 4 ? 1 : -1);
+      const SurfaceCoord c = unwrap(box.centre + box.axes * signs.cwiseProduct(box.half));
+      double dphi = c.azimuth_deg - f.centre.azimuth_deg;
+      dphi -= 360 * std::round(dphi / 360);  // across the +-180 seam
+      f.half_width_deg = std::max(f.half_width_deg, std::abs(dphi));
+      f.half_height_m = std::max(f.half_height_m, std::abs(c.meridian_m - f.centre.meridian_m));
+    }
+    out.push_back(f);
+  }
+  return out;
+}
+
+}  // namespace chutesim

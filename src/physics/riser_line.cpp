@@ -1,0 +1,365 @@
+#include "physics/riser_line.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace chutesim {
+namespace {
+
+// The contact's normal spring, as a multiple of m / h^2 for a node of mass m: stiff enough that the
+// gap closes to N / k_n (sub-millimetre at the loads of a snatch), while the system stays well
+// conditioned in double precision (the segments alone contribute ~h^2 N k / m ~ 1e2 - 1e3).
+constexpr double kContactStiffnessRatio = 1e4;
+// A node is a contact candidate when its gap is within what it and the surface can close in two
+// steps plus this margin (m).
+constexpr double kContactMargin = 0.02;
+// A node found inside a shell (one paid out of a bag that is passing through the capsule, or an
+// imposed turn of the capsule) comes out at most this fast (m/s), instead of in one step with a
+// force that would only reflect how deep it started: the gap the contact closes is clamped to
+// -h times this (a limited Baumgarte recovery, as rigid-body engines do).
+constexpr double kMaxRecoverySpeed = 1.0;
+// Friction's regularisation: a stuck node creeps at most this fast (m/s).
+constexpr double kStickSpeed = 1e-3;
+// Re-solves per step for the taut segments, the pushing contacts and friction's estimates. For the
+// first kFreeSolves, segments and contacts may join or leave the active sets; after that they may
+// only join (so the sets grow and the search ends, at worst with a contact or a segment that pulls
+// or pushes the wrong way for one step, instead of a node passing through a shell).
+constexpr int kFreeSolves = 8;
+constexpr int kMaxSolves = 40;
+// Friction estimates that move by less than this fraction need no further re-solve.
+constexpr double kFrictionSettled = 1e-2;
+
+Mat3 outer(const Vec3& n) { return n * n.transpose(); }
+
+}  // namespace
+
+RiserLine::RiserLine(const RiserLineParams& params, const LineEnd& a, const LineEnd& b) : m_params(params) {
+  const int n = params.segments;
+  if (n < 1) throw std::invalid_argument("riser line: segments must be at least 1");
+  m_segment_length = params.riser.length_m / n;
+  m_node_mass = params.mass_per_length_kgpm * m_segment_length;
+  if (n > 1 && !(m_node_mass > 0)) throw std::invalid_argument("riser line: an inner node needs a positive mass");
+  m_k = params.riser.stiffness_Npm * n;
+  m_c = params.riser.damping_Nspm * n;
+  const size_t points = static_cast<size_t>(n) + 1;
+  m_x.resize(points);
+  m_v.resize(points);
+  for (int i = 0; i <= n; ++i) {
+    const double s = params.stowed && i > 0 ? 1.0 : static_cast<double>(i) / n;
+    m_x[static_cast<size_t>(i)] = a.position_m + s * (b.position_m - a.position_m);
+    m_v[static_cast<size_t>(i)] = a.velocity_mps + s * (b.velocity_mps - a.velocity_mps);
+  }
+  m_stowed = params.stowed ? n - 1 : 0;
+  m_segments.resize(static_cast<size_t>(n));
+  m_contacts.resize(points);
+  m_prev_normal_N.assign(points, 0.0);
+  m_prev_slip_mps.assign(points, 0.0);
+  m_system.resize(n + 1);
+}
+
+RiserLine::RiserLine(const RiserLineParams& params, const LineEnd& a, const LineEnd& b, const std::vector<Vec3>& inner_m)
+    : RiserLine(params, a, b) {
+  if (params.stowed || static_cast<int>(inner_m.size()) != params.segments - 1) {
+    throw std::invalid_argument("riser line: a laid line needs segments - 1 inner points and no bag");
+  }
+  for (size_t i = 0; i < inner_m.size(); ++i) {
+    m_x[i + 1] = inner_m[i];
+    m_v[i + 1].setZero();
+  }
+}
+
+// A node leaves the bag when the bag is a segment's length beyond the last node out; it leaves on
+// the line from that node to the bag with that node's velocity: the bag strips the line off as it
+// moves away (lines first), so the line laid out behind it is not thrown along with it and the
+// snatch comes at line stretch, as with the two-point riser.
+void RiserLine::payOut(const LineEnd& b) {
+  while (m_stowed > 0) {
+    const size_t last = static_cast<size_t>(deployedCount());  // 0 is end A
+    const Vec3 d = b.position_m - m_x[last];
+    const double dist = d.norm();
+    if (dist <= m_segment_length) break;
+    m_x[last + 1] = m_x[last] + d * (m_segment_length / dist);
+    m_v[last + 1] = m_v[last];
+    --m_stowed;
+  }
+}
+
+void RiserLine::findContacts(double h, const std::vector<PlacedShape>& shapes) {
+  for (Contact& c : m_contacts) c = Contact{};
+  if (shapes.empty()) return;
+  const int deployed = deployedCount();
+  for (int i = 1; i <= deployed; ++i) {
+    const size_t ii = static_cast<size_t>(i);
+    Contact& c = m_contacts[ii];
+    for (size_t s = 0; s < shapes.size(); ++s) {
+      const PlacedShape& ps = shapes[s];
+      const Vec3 local = ps.rotation.transpose() * (m_x[ii] - ps.origin_m);
+      const double reach = kContactMargin + 2 * h * ((m_v[ii] - ps.velocity_mps).norm() +
+                                                     ps.omega_radps.norm() * (ps.shape->boundRadius() + (ps.cg_m - ps.origin_m).norm()));
+      if ((local - ps.shape->boundCentre()).norm() - ps.shape->boundRadius() - m_params.radius_m > reach) continue;
+      const ContactQuery q = ps.shape->query(local);
+      const double gap = std::max(q.distance_m - m_params.radius_m, -h * kMaxRecoverySpeed);
+      if (gap > reach || (c.candidate && gap >= c.gap_m)) continue;
+      c.candidate = true;
+      c.shape = static_cast<int>(s);
+      c.body = ps.body;
+      c.zone = q.zone;
+      c.gap_m = gap;
+      c.normal = ps.rotation * q.normal;
+      c.point_shape = q.point_m;
+      c.point_world = ps.origin_m + ps.rotation * q.point_m;
+      c.surface_velocity = ps.velocity_mps + ps.omega_radps.cross(c.point_world - ps.cg_m) + h * ps.acceleration_mps2;
+    }
+    if (!c.candidate) continue;
+    // Pushing if the gap would close over the step at the node's present velocity.
+    c.active = c.gap_m + h * c.normal.dot(m_v[ii] - c.surface_velocity) < 0;
+    const double slip = m_prev_slip_mps[ii];
+    c.damper_Nspm = m_params.friction * m_prev_normal_N[ii] / std::max(slip, kStickSpeed);
+  }
+}
+
+void RiserLine::assemble(double h, const LineEnd& a, const LineEnd& b, const Vec3& gravity, const LineAir& air) {
+  const int n = m_params.segments;
+  const int deployed = deployedCount();
+  const double kn = kContactStiffnessRatio * m_node_mass / (h * h);
+  const Mat3 I = Mat3::Identity();
+  // The segments' spring force at the start of the step, and their implicit blocks.
+  const auto pull = [&](int j) -> Vec3 {
+    const Segment& s = m_segments[static_cast<size_t>(j)];
+    return s.active ? Vec3(m_k * s.stretch * s.n) : Vec3::Zero();
+  };
+  const auto block = [&](int j) -> Mat3 {
+    const Segment& s = m_segments[static_cast<size_t>(j)];
+    return s.active ? s.a : Mat3::Zero();
+  };
+  // End A (row 0) and end B (row n): v' = v + h a + h W F(v').
+  {
+    const Mat3 wa = h * a.point_inverse_mass * block(0);
+    m_system.diag(0) = I + wa;
+    m_system.upper(0) = -wa;
+    m_system.rhs(0) = a.velocity_mps + h * a.acceleration_mps2 + h * a.point_inverse_mass * pull(0);
+  }
+  {
+    const Mat3 wb = h * b.point_inverse_mass * block(n - 1);
+    m_system.diag(n) = I + wb;
+    m_system.lower(n) = -wb;
+    m_system.rhs(n) = b.velocity_mps + h * b.acceleration_mps2 - h * b.point_inverse_mass * pull(n - 1);
+  }
+  for (int i = 1; i < n; ++i) {
+    const size_t ii = static_cast<size_t>(i);
+    if (i > deployed) {  // in the bag: moves with it
+      m_system.diag(i) = I;
+      m_system.lower(i).setZero();
+      m_system.upper(i).setZero();
+      m_system.rhs(i) = b.velocity_mps + h * b.acceleration_mps2;
+      continue;
+    }
+    const Mat3 below = block(i - 1), above = block(i);
+    Mat3 d = m_node_mass * I + h * (below + above);
+    Vec3 r = m_node_mass * (m_v[ii] + h * gravity) + h * (pull(i) - pull(i - 1));
+    // Cross-flow drag, as an implicit damper on the velocity across the line relative to the air.
+    if (air.density_kgpm3 > 0 && m_params.drag_diameter_m > 0) {
+      const Vec3 chord = m_x[ii + 1] - m_x[ii - 1];
+      const double cl = chord.norm();
+      const Mat3 across = cl > 1e-9 ? Mat3(I - outer(chord / cl)) : I;
+      const double speed = (across * (m_v[ii] - air.wind_mps)).norm();
+      const double beta = 0.5 * air.density_kgpm3 * m_params.drag_coefficient * m_params.drag_diameter_m * m_segment_length * speed;
+      d += h * beta * across;
+      r += h * beta * (across * air.wind_mps);
+    }
+    const Contact& c = m_contacts[ii];
+    if (c.active) {
+      const Mat3 nn = outer(c.normal);
+      const Mat3 tangent = I - nn;
+      d += (h * h * kn) * nn + (h * c.damper_Nspm) * tangent;
+      r += -h * kn * c.gap_m * c.normal + (h * h * kn) * (nn * c.surface_velocity) +
+           (h * c.damper_Nspm) * (tangent * c.surface_velocity);
+    }
+    m_system.diag(i) = d;
+    m_system.lower(i) = -h * below;
+    m_system.upper(i) = -h * above;
+    m_system.rhs(i) = r;
+  }
+}
+
+// After a solve: which segments would pull and which contacts push with these velocities, and
+// friction's new estimates. True if anything moved enough to solve again.
+bool RiserLine::updateActiveSets(double h, bool may_leave) {
+  bool changed = false;
+  for (size_t j = 0; j < m_segments.size(); ++j) {
+    Segment& s = m_segments[j];
+    if (!s.exists) continue;
+    const double rate = s.n.dot(m_solution[j + 1] - m_solution[j]);
+    const double tension = m_k * (s.stretch + h * rate) + m_c * rate;
+    const bool pulls = (s.stretch + h * rate > 0 && tension > 0) || (s.active && !may_leave);
+    if (pulls != s.active) changed = true;
+    s.active = pulls;
+  }
+  const double kn = kContactStiffnessRatio * m_node_mass / (h * h);
+  for (size_t i = 0; i < m_contacts.size(); ++i) {
+    Contact& c = m_contacts[i];
+    if (!c.candidate) continue;
+    const Vec3 rel = m_solution[i] - c.surface_velocity;
+    const double normal = -kn * (c.gap_m + h * c.normal.dot(rel));
+    const bool pushes = normal > 0 || (c.active && !may_leave);
+    const bool was_active = c.active;
+    if (pushes != c.active) changed = true;
+    c.active = pushes;
+    // Friction's estimate moves only with a normal force the contact itself carried in this solve
+    // (a trial force of a contact that was off is not one: it would overshoot and cycle).
+    if (!pushes || !was_active) continue;
+    const double slip = (rel - c.normal * c.normal.dot(rel)).norm();
+    const double damper = m_params.friction * std::max(normal, 0.0) / std::max(slip, kStickSpeed);
+    if (may_leave && std::abs(damper - c.damper_Nspm) > kFrictionSettled * std::max(damper, c.damper_Nspm)) changed = true;
+    c.damper_Nspm = std::max(damper, 0.0);
+  }
+  return changed;
+}
+
+const LineForces& RiserLine::step(double h, const LineEnd& a, const LineEnd& b, const std::vector<PlacedShape>& shapes,
+                                  const Vec3& gravity, const LineAir& air) {
+  const int n = m_params.segments;
+  const size_t nn = static_cast<size_t>(n);
+  m_x[0] = a.position_m;
+  m_v[0] = a.velocity_mps;
+  m_x[nn] = b.position_m;
+  m_v[nn] = b.velocity_mps;
+  for (int i = deployedCount() + 1; i < n; ++i) {
+    m_x[static_cast<size_t>(i)] = b.position_m;
+    m_v[static_cast<size_t>(i)] = b.velocity_mps;
+  }
+  payOut(b);
+  const int deployed = deployedCount();
+  for (int j = 0; j < n; ++j) {
+    Segment& s = m_segments[static_cast<size_t>(j)];
+    const size_t jj = static_cast<size_t>(j);
+    s = Segment{};
+    s.exists = j < deployed || (j == deployed && m_stowed == 0);
+    if (!s.exists) continue;
+    const Vec3 d = m_x[jj + 1] - m_x[jj];
+    s.length = d.norm();
+    if (s.length <= 1e-9) {
+      s.exists = false;
+      continue;
+    }
+    s.n = d / s.length;
+    s.stretch = s.length - m_segment_length;
+    const double rate = s.n.dot(m_v[jj + 1] - m_v[jj]);
+    s.active = s.stretch + h * rate > 0 && m_k * (s.stretch + h * rate) + m_c * rate > 0;
+    const Mat3 nn_t = outer(s.n);
+    const Mat3 k = m_k * nn_t + (std::max(m_k * s.stretch, 0.0) / s.length) * (Mat3::Identity() - nn_t);
+    s.a = h * k + m_c * nn_t;
+  }
+  findContacts(h, shapes);
+  m_forces.solves = 0;
+  for (int solve = 0; solve < kMaxSolves; ++solve) {
+    assemble(h, a, b, gravity, air);
+    m_system.solve(m_solution);
+    ++m_forces.solves;
+    if (!updateActiveSets(h, solve + 1 < kFreeSolves)) break;
+    if (solve + 1 == kMaxSolves) {  // the last sets found are the ones used: solve once more with them
+      assemble(h, a, b, gravity, air);
+      m_system.solve(m_solution);
+      ++m_forces.solves;
+    }
+  }
+  finish(h, shapes);
+  twist(h, a, b);
+  return m_forces;
+}
+
+void RiserLine::finish(double h, const std::vector<PlacedShape>& shapes) {
+  const int n = m_params.segments;
+  const int deployed = deployedCount();
+  m_forces.on_shapes.clear();
+  m_forces.end_a_N.setZero();
+  m_forces.end_b_N.setZero();
+  for (size_t j = 0; j < m_segments.size(); ++j) {
+    Segment& s = m_segments[j];
+    s.tension_N = 0;
+    if (!s.active) continue;
+    const Vec3 force = m_k * s.stretch * s.n + s.a * (m_solution[j + 1] - m_solution[j]);  // on point j
+    s.tension_N = std::max(s.n.dot(force), 0.0);
+    if (j == 0) m_forces.end_a_N = force;
+    if (static_cast<int>(j) == n - 1) m_forces.end_b_N = -force;
+  }
+  const double kn = kContactStiffnessRatio * m_node_mass / (h * h);
+  for (int i = 1; i <= deployed; ++i) {
+    const size_t ii = static_cast<size_t>(i);
+    Contact& c = m_contacts[ii];
+    m_prev_normal_N[ii] = 0;
+    m_prev_slip_mps[ii] = 0;
+    if (c.active) {
+      const Vec3 rel = m_solution[ii] - c.surface_velocity;
+      const Vec3 slip = rel - c.normal * c.normal.dot(rel);
+      c.normal_N = std::max(-kn * (c.gap_m + h * c.normal.dot(rel)), 0.0);
+      c.slip_mps = slip.norm();
+      c.friction_N = c.damper_Nspm * c.slip_mps;
+      m_prev_normal_N[ii] = c.normal_N;
+      m_prev_slip_mps[ii] = c.slip_mps;
+      const Vec3 on_node = c.normal_N * c.normal - c.damper_Nspm * slip;
+      m_forces.on_shapes.push_back({shapes[static_cast<size_t>(c.shape)].body, c.point_world, -on_node});
+    }
+    m_v[ii] = m_solution[ii];
+    m_x[ii] += h * m_solution[ii];
+  }
+}
+
+void RiserLine::twist(double h, const LineEnd& a, const LineEnd& b) {
+  m_forces.twist_torque_Nm = 0;
+  const Vec3 chord = m_x.back() - m_x.front();
+  const double length = chord.norm();
+  if (length <= 1e-9) return;
+  const Vec3 u = chord / length;
+  m_forces.twist_axis = u;
+  const double rate = u.dot(b.omega_radps - a.omega_radps);
+  m_twist_rad += h * rate;
+  if (m_stowed > 0) return;
+  const double tension = 0.5 * (m_segments.front().tension_N + m_segments.back().tension_N);
+  const double kt = tension * m_params.riser.twist_arm_m;
+  if (!(kt > 0)) return;
+  const double wt = u.dot(a.inverse_inertia * u) + u.dot(b.inverse_inertia * u);
+  m_forces.twist_torque_Nm = kt * (m_twist_rad + h * rate) / (1 + kt * h * h * wt);
+}
+
+RiserState RiserLine::state() const {
+  RiserState s;
+  s.tension_N = m_segments.front().tension_N;
+  s.taut = s.tension_N > 0 || m_segments.back().tension_N > 0;
+  s.twist_rad = m_twist_rad;
+  s.twist_torque_Nm = m_forces.twist_torque_Nm;
+  s.end_a_m = m_x.front();
+  s.end_b_m = m_x.back();
+  // The length along the line out of the bag, then on to the bag (before all of it is out, this is
+  // shorter than the rest length: no line stretch before the last node leaves).
+  const size_t out = static_cast<size_t>(m_stowed > 0 ? deployedCount() : m_params.segments);
+  for (size_t i = 0; i < out; ++i) s.length_m += (m_x[i + 1] - m_x[i]).norm();
+  if (m_stowed > 0) s.length_m += (m_x.back() - m_x[out]).norm();
+  return s;
+}
+
+RiserLineState RiserLine::lineState() const {
+  RiserLineState s;
+  s.points_m = m_x;
+  s.stowed_nodes = m_stowed;
+  s.tension_N.reserve(m_segments.size());
+  for (const Segment& seg : m_segments) s.tension_N.push_back(seg.tension_N);
+  for (size_t i = 0; i < m_contacts.size(); ++i) {
+    const Contact& c = m_contacts[i];
+    if (!c.active) continue;
+    NodeContact nc;
+    nc.node = static_cast<int>(i);
+    nc.body = c.body;
+    nc.zone = c.zone;
+    nc.point_shape_m = c.point_shape;
+    nc.point_world_m = c.point_world;
+    nc.normal_N = c.normal_N;
+    nc.friction_N = c.friction_N;
+    nc.slip_mps = c.slip_mps;
+    s.contacts.push_back(nc);
+  }
+  return s;
+}
+
+}  // namespace chutesim
