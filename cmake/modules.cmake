@@ -24,5 +24,8 @@ function(chutesim_test name)
   target_include_directories(test_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(test_${name} PRIVATE ${T_LIBS})
   target_compile_definitions(test_${name} PRIVATE CHUTESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(CHUTESIM_SANITIZE)
+    target_compile_definitions(test_${name} PRIVATE CHUTESIM_SANITIZED=1)  # tests/test_budget.h
+  endif()
   add_test(NAME ${name} COMMAND test_${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()

@@ -157,6 +157,17 @@ void printSummaryTable(const CaseResult& r, const Model& m, std::ostream& out) {
     std::snprintf(line, sizeof line, "  peak tension %-21s %12.1f N at %.3f s\n", p.name.c_str(), p.tension_N, p.time_s);
     out << line;
   }
+  if (m.capsule_contact) {
+    std::string zones;
+    for (const std::string& z : r.contactZones()) zones += (zones.empty() ? "" : ", ") + z;
+    out << "  riser contact                      " << (r.riserContact() ? "YES: " + zones : std::string("no")) << "\n";
+    for (const ContactRecord& c : r.contacts) {
+      std::snprintf(line, sizeof line, "    %-12s %-18s %9.1f kN peak, %7.3f s, %6.3f m slid, %10.1f J%s\n",
+                    c.riser.c_str(), c.zone.c_str(), c.peak_normal_N / 1000, c.contact_time_s, c.slide_m, c.damage_J,
+                    c.loaded ? "" : "  (below the threshold)");
+      out << line;
+    }
+  }
   std::snprintf(line, sizeof line, "  %lld steps of %.4f s, %.2f s wall, %.1fx real time\n", r.steps,
                 m.scene.integration.step_s, r.wall_time_s, r.wall_time_s > 0 ? r.end_time_s / r.wall_time_s : 0.0);
   out << line;

@@ -10,10 +10,11 @@
 namespace chutesim {
 namespace {
 
-constexpr const char* kMagic = "# chutesim snapshots v1";
+constexpr const char* kMagic = "# chutesim snapshots v2";
 constexpr int kHeadColumns = 20;     // t_s .. r_dps
 constexpr int kCanopyColumns = 13;   // kind .. reefed
-constexpr int kRiserColumns = 10;    // active .. taut
+constexpr int kRiserColumns = 11;    // active .. taut, line
+constexpr int kTailColumns = 1;      // contact_zones
 
 const char* kindName(render::CanopyKind k) {
   switch (k) {
@@ -34,11 +35,11 @@ std::string header(const render::Snapshot& s) {
     }
   }
   for (const render::RiserSnapshot& r : s.risers) {
-    for (const char* f : {"active", "ax_m", "ay_m", "az_m", "bx_m", "by_m", "bz_m", "rest_length_m", "tension_N", "taut"}) {
+    for (const char* f : {"active", "ax_m", "ay_m", "az_m", "bx_m", "by_m", "bz_m", "rest_length_m", "tension_N", "taut", "line"}) {
       h += "," + r.label + ".riser." + f;
     }
   }
-  return h;
+  return h + ",contact_zones";
 }
 
 void add(std::string& line, double v) {
@@ -52,15 +53,23 @@ void add(std::string& line, const Vec3& v) {
   add(line, v.z());
 }
 
-std::vector<std::string> split(const std::string& line) {
+// The fields of `text` between `sep`s; an empty text has none.
+std::vector<std::string> splitOn(const std::string& text, char sep) {
   std::vector<std::string> out;
+  if (text.empty()) return out;
   size_t start = 0;
   while (true) {
-    const size_t comma = line.find(',', start);
-    out.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) return out;
-    start = comma + 1;
+    const size_t at = text.find(sep, start);
+    out.push_back(text.substr(start, at == std::string::npos ? std::string::npos : at - start));
+    if (at == std::string::npos) return out;
+    start = at + 1;
   }
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out = splitOn(line, ',');
+  if (line.empty()) out.push_back("");
+  return out;
 }
 
 }  // namespace
@@ -97,7 +106,22 @@ void SnapshotFileWriter::snapshot(const render::Snapshot& s) {
     add(m_line, r.rest_length_m);
     add(m_line, r.tension_N);
     add(m_line, r.taut ? 1 : 0);
+    // A riser line's points as x:y:z:touching:T, T the tension of the segment that starts there,
+    // joined by ';' (empty for a two-point riser).
+    m_line += ',';
+    for (size_t j = 0; j < r.line_m.size(); ++j) {
+      if (j > 0) m_line += ';';
+      const Vec3& p = r.line_m[j];
+      const double tension = j < r.segment_tension_N.size() ? r.segment_tension_N[j] : 0.0;
+      const double values[] = {p.x(), p.y(), p.z(), r.touching[j] ? 1.0 : 0.0, tension};
+      for (size_t v = 0; v < 5; ++v) {
+        if (v > 0) m_line += ':';
+        appendNumber(m_line, values[v]);
+      }
+    }
   }
+  m_line += ',';
+  for (size_t z = 0; z < s.contact_zones.size(); ++z) m_line += (z > 0 ? ";" : "") + s.contact_zones[z];
   m_line += '\n';
   m_out << m_line;
   ++m_rows;
@@ -112,8 +136,8 @@ std::vector<render::Snapshot> readSnapshots(const std::string& path) {
   if (!std::getline(in, line)) throw InputError(SourceLoc{path, 2, ""}, "no header");
   ++line_no;
   const std::vector<std::string> head = split(line);
-  const size_t body = head.size() - kHeadColumns;
-  if (head.size() < kHeadColumns || body % (kCanopyColumns + kRiserColumns) != 0) {
+  const size_t body = head.size() - kHeadColumns - kTailColumns;
+  if (head.size() < kHeadColumns + kTailColumns || body % (kCanopyColumns + kRiserColumns) != 0) {
     throw InputError(SourceLoc{path, line_no, ""}, "unexpected header of " + std::to_string(head.size()) + " columns");
   }
   const size_t n = body / (kCanopyColumns + kRiserColumns);
@@ -130,14 +154,17 @@ std::vector<render::Snapshot> readSnapshots(const std::string& path) {
       throw InputError(SourceLoc{path, line_no, ""}, std::to_string(f.size()) + " fields, the header has " + std::to_string(head.size()));
     }
     size_t k = 0;
-    const auto num = [&]() {
-      const std::string& t = f[k++];
+    const auto number = [&](const std::string& t, size_t column) {
       double v = 0;
       const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
       if (r.ec != std::errc() || r.ptr != t.data() + t.size() || !std::isfinite(v)) {
-        throw InputError(SourceLoc{path, line_no, ""}, "column " + head[k - 1] + ": not a finite number: '" + t + "'");
+        throw InputError(SourceLoc{path, line_no, ""}, "column " + head[column] + ": not a finite number: '" + t + "'");
       }
       return v;
+    };
+    const auto num = [&]() {
+      ++k;
+      return number(f[k - 1], k - 1);
     };
     const auto vec = [&]() {
       const double x = num(), y = num(), z = num();
@@ -189,7 +216,17 @@ std::vector<render::Snapshot> readSnapshots(const std::string& path) {
       r.rest_length_m = num();
       r.tension_N = num();
       r.taut = num() != 0;
+      const size_t column = k++;
+      for (const std::string& point : splitOn(f[column], ';')) {
+        const std::vector<std::string> v = splitOn(point, ':');
+        if (v.size() != 5) throw InputError(SourceLoc{path, line_no, ""}, "column " + head[column] + ": a point is x:y:z:touching:T");
+        r.line_m.emplace_back(number(v[0], column), number(v[1], column), number(v[2], column));
+        r.touching.push_back(number(v[3], column) != 0 ? 1 : 0);
+        r.segment_tension_N.push_back(number(v[4], column));
+      }
+      if (!r.segment_tension_N.empty()) r.segment_tension_N.pop_back();  // the last point starts no segment
     }
+    s.contact_zones = splitOn(f[k++], ';');
     out.push_back(std::move(s));
   }
   return out;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "physics/riser_line.h"
+#include "test_budget.h"
 
 using namespace chutesim;
 
@@ -55,6 +56,7 @@ struct CapstanResult {
   double ratio = 0;      // tension at the pulled end over tension at the held end
   double theta = 0;      // wrap angle, from the directions of the two free spans
   double min_gap_m = 1;  // closest any node came to the drum's surface (its centre line: R + radius)
+  double normal_over_held = 0;  // the drum's total normal force over the held end's tension
 };
 
 // A line over a fixed drum (axis y, radius 0.5 m), wrapped by theta: end A goes straight down from
@@ -95,7 +97,7 @@ CapstanResult runCapstan(double mu, double theta, int segments, double h_s) {
   CapstanResult out;
   // 2 s to settle (the 1 kN loads the line in ~0.1 s; its damping ratio is ~0.5), then 1 s averaged.
   const int settle = static_cast<int>(std::lround(2.0 / h_s)), measure = static_cast<int>(std::lround(1.0 / h_s));
-  double sum_a = 0, sum_b = 0;
+  double sum_a = 0, sum_b = 0, sum_n = 0;
   for (int k = 0; k < settle + measure; ++k) {
     const LineForces& f = line.step(h_s, a.end(), b.end(), shapes, Vec3::Zero(), LineAir{});
     a.advance(h_s, f.end_a_N);
@@ -107,9 +109,11 @@ CapstanResult runCapstan(double mu, double theta, int segments, double h_s) {
     if (k >= settle) {
       sum_a += s.tension_N.front();
       sum_b += s.tension_N.back();
+      for (const NodeContact& c : s.contacts) sum_n += c.normal_N;
     }
   }
   out.ratio = sum_a / sum_b;
+  out.normal_over_held = sum_n / sum_b;
   const RiserLineState s = line.lineState();
   const Vec3 first = (s.points_m[1] - s.points_m[0]).normalized();
   const size_t n = s.points_m.size();
@@ -164,8 +168,11 @@ TEST_CASE("riser line: capstan equation T_out / T_in = exp(mu theta) over a fixe
   // while the segments turn by h v / R over it), 0.35 % at 1 ms; and the polygon's, second order in
   // the turn per node (the discrete capstan of equal turns d differs from exp by
   // mu (1 + mu^2) theta d^2 / 12), under 0.1 % at 160 segments.
-  for (const double mu : {0.1, 0.3, 0.5}) {
-    for (const double theta : {std::numbers::pi / 3, std::numbers::pi / 2, std::numbers::pi}) {
+  const std::vector<double> mus = test::kFullStudy ? std::vector<double>{0.1, 0.3, 0.5} : std::vector<double>{0.5};
+  const std::vector<double> thetas = test::kFullStudy ? std::vector<double>{std::numbers::pi / 3, std::numbers::pi / 2, std::numbers::pi}
+                                                      : std::vector<double>{std::numbers::pi / 2};
+  for (const double mu : mus) {
+    for (const double theta : thetas) {
       CAPTURE(mu);
       CAPTURE(theta);
       const CapstanResult r = runCapstan(mu, theta, 160, 1e-3);
@@ -178,6 +185,7 @@ TEST_CASE("riser line: capstan equation T_out / T_in = exp(mu theta) over a fixe
 }
 
 TEST_CASE("riser line: the capstan error shrinks as the segments and the step are refined") {
+  if (!test::kFullStudy) return;  // a study of 11 long cases: the Release suite's (test_budget.h)
   const double mu = 0.5;
   const auto error = [&](int n, double h) {
     const CapstanResult r = runCapstan(mu, std::numbers::pi, n, h);
@@ -201,6 +209,18 @@ TEST_CASE("riser line: the capstan error shrinks as the segments and the step ar
   CHECK(std::abs(e10) < std::abs(e25));
   CHECK(std::abs(e05) < std::abs(e10));
   CHECK(std::abs(2 * e05 - e10) < 0.002);
+  // The contact force converges too: over the wrap the drum carries N = integral of T dtheta =
+  // T_in (exp(mu theta) - 1) / mu in all; the error falls with the segments at a fine step.
+  double previous_n = 1e9;
+  for (const int n : {40, 80, 160}) {
+    const CapstanResult r = runCapstan(mu, std::numbers::pi, n, 5e-4);
+    const double e = std::abs(r.normal_over_held / ((std::exp(mu * r.theta) - 1) / mu) - 1);
+    CAPTURE(n);
+    CAPTURE(e);
+    CHECK(e < previous_n);
+    previous_n = e;
+  }
+  CHECK(previous_n < 0.01);
   // The discrete capstan itself tends to exp(mu theta).
   CHECK(discreteCapstan(0.5, std::numbers::pi, 1000) == doctest::Approx(std::exp(0.5 * std::numbers::pi)).epsilon(1e-5));
 }

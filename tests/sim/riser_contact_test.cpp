@@ -8,6 +8,7 @@
 #include <string>
 
 #include "scene_fixture.h"
+#include "test_budget.h"
 #include "sim/simulation.h"
 
 using namespace chutesim;
@@ -56,6 +57,7 @@ void checkConsistent(const CaseResult& r) {
 }  // namespace
 
 TEST_CASE("riser contact: the nominal stress scene reports no riser contact") {
+  if (!test::kFullStudy) return;  // a whole descent: the Release suite's (test_budget.h)
   const CaseResult r = fly("stress/nominal.xml");
   CHECK(r.outcome == Outcome::kCompleted);
   CHECK(r.main_inflation_reached);
@@ -69,6 +71,7 @@ TEST_CASE("riser contact: the nominal stress scene reports no riser contact") {
 }
 
 TEST_CASE("riser contact: an apex-forward bag extraction drags the main risers across the forward bay") {
+  if (!test::kFullStudy) return;  // a whole descent: the Release suite's (test_budget.h)
   const CaseResult r = fly("stress/apex_forward_bag_extraction.xml");
   CHECK(r.outcome == Outcome::kCompleted);
   CHECK(r.riserContact());

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "scene_fixture.h"
+#include "test_budget.h"
 #include "sim/simulation.h"
 
 using namespace chutesim;
@@ -131,7 +132,8 @@ TEST_CASE("shared ride: riser lines touching the capsule branch bit for bit (the
   // The apex-forward stress scene: riser lines on every parachute, the mains dragged across the bay
   // after the branch; the fingerprint includes every contact interval.
   const Model model = buildModel(test::shippedScene("stress/apex_forward_bag_extraction.xml"));
-  checkRide(model, 2, {"time", "predictor"});
+  // Under the sanitizers one strategy is enough to exercise the copy (test_budget.h).
+  checkRide(model, 2, test::kFullStudy ? std::vector<std::string>{"time", "predictor"} : std::vector<std::string>{"time"});
 }
 
 TEST_CASE("shared ride: misuse is refused") {

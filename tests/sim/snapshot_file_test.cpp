@@ -52,7 +52,11 @@ void checkSame(const render::Snapshot& x, const render::Snapshot& y) {
     CHECK(r.end_b_m == q.end_b_m);
     CHECK(r.tension_N == q.tension_N);
     CHECK(r.taut == q.taut);
+    CHECK(r.line_m == q.line_m);
+    CHECK(r.segment_tension_N == q.segment_tension_N);
+    CHECK(r.touching == q.touching);
   }
+  CHECK(x.contact_zones == y.contact_zones);
 }
 
 }  // namespace
@@ -103,6 +107,38 @@ TEST_CASE("snapshots: what the executive records is the truth, and snapshots.csv
   CHECK(end->capsule_cg_body_m == model.scene.vehicle.cg());
 }
 
+TEST_CASE("snapshots: riser lines, their touching segments and the zones hit come back exactly") {
+  // The CDT-2-like stress scene's first 5 s: the drogue risers, lines, wrap the tumbling capsule.
+  ScenarioSpec scene = test::shippedScene("stress/cdt2_like.xml");
+  scene.sequence.max_time_s = 5.0;
+  const Model model = buildModel(scene);
+  const std::string path = (std::filesystem::temp_directory_path() / ("snapshots_lines_" + std::to_string(getpid()) + ".csv")).string();
+  SnapshotRecorder memory;
+  {
+    SnapshotFileWriter file(path);
+    Tee tee(&memory, &file);
+    RunOptions options;
+    options.snapshots = &tee;
+    options.snapshot_every = 20;
+    Simulation(model, options).run();
+  }
+  const std::vector<render::Snapshot> read = readSnapshots(path);
+  std::filesystem::remove(path);
+  REQUIRE(read.size() == memory.all().size());
+  bool lines = false, touching = false;
+  for (size_t k = 0; k < read.size(); ++k) {
+    checkSame(memory.all()[k], read[k]);
+    for (const render::RiserSnapshot& r : read[k].risers) {
+      lines = lines || !r.line_m.empty();
+      for (unsigned char t : r.touching) touching = touching || t;
+      if (!r.line_m.empty()) CHECK(r.segment_tension_N.size() + 1 == r.line_m.size());
+    }
+  }
+  CHECK(lines);
+  CHECK(touching);
+  CHECK_FALSE(read.back().contact_zones.empty());
+}
+
 TEST_CASE("snapshots: a file that is not one, or a damaged row, is an input error naming file and line") {
   const std::string path = (std::filesystem::temp_directory_path() / ("bad_snapshots_" + std::to_string(getpid()) + ".csv")).string();
   {
@@ -116,7 +152,7 @@ TEST_CASE("snapshots: a file that is not one, or a damaged row, is an input erro
     w.snapshot(s);
   }
   {
-    std::ofstream(path, std::ios::app) << "1,window,nan,0,0,1,0,0,0,0,0,0,0,0,0,0,180,0,0,0\n";
+    std::ofstream(path, std::ios::app) << "1,window,nan,0,0,1,0,0,0,0,0,0,0,0,0,0,180,0,0,0,\n";  // the last: contact_zones
   }
   try {
     readSnapshots(path);
