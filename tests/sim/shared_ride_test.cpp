@@ -131,9 +131,11 @@ TEST_CASE("shared ride: a case that ends before its branch point ends the same i
 TEST_CASE("shared ride: riser lines touching the capsule branch bit for bit (their state is the project's own)") {
   // The apex-forward stress scene: riser lines on every parachute, the mains dragged across the bay
   // after the branch; the fingerprint includes every contact interval.
+  // Three whole descents with riser lines: the Release suite's (test_budget.h); under the sanitizers
+  // the physics world's copy with lines and contacts (riser_line_world_test.cpp) exercises the same code.
+  if (!test::kFullStudy) return;
   const Model model = buildModel(test::shippedScene("stress/apex_forward_bag_extraction.xml"));
-  // Under the sanitizers one strategy is enough to exercise the copy (test_budget.h).
-  checkRide(model, 2, test::kFullStudy ? std::vector<std::string>{"time", "predictor"} : std::vector<std::string>{"time"});
+  checkRide(model, 2, {"time", "predictor"});
 }
 
 TEST_CASE("shared ride: misuse is refused") {
