@@ -1,5 +1,6 @@
 #include "mc/stress_sweep.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
@@ -239,9 +240,10 @@ GridAxis parseGridAxis(const std::string& text) {
   return axis;
 }
 
+// Saturates above kMaxGridPoints (so that a command line of many long axes cannot overflow it).
 long gridPointCount(const std::vector<GridAxis>& grid) {
   long n = 1;
-  for (const GridAxis& a : grid) n *= static_cast<long>(a.values.size());
+  for (const GridAxis& a : grid) n = std::min(n * static_cast<long>(a.values.size()), kMaxGridPoints + 1);
   return n;
 }
 
@@ -263,7 +265,7 @@ StressReport runStress(const ScenarioSpec& nominal, const StressOptions& o, cons
   }
   if (!isImposableEvent(o.event)) throw std::invalid_argument("stress: no event '" + o.event + "' (start, drogue_mortar, drogue_line_stretch, release, bag_extraction, main_line_stretch)");
   if (o.cases_per_point < 1) throw std::invalid_argument("stress: --cases must be at least 1");
-  if (gridPointCount(o.grid) * o.cases_per_point > kMaxGridPoints) throw std::invalid_argument("stress: more than " + std::to_string(kMaxGridPoints) + " runs");
+  if (gridPointCount(o.grid) > kMaxGridPoints / o.cases_per_point) throw std::invalid_argument("stress: more than " + std::to_string(kMaxGridPoints) + " runs");
   const Model nominal_model = buildModel(nominal);
   if (!nominal_model.capsule_contact) {
     throw std::invalid_argument(nominal.path + ": no riser is a <line>: nothing can touch the capsule (see scenes/stress/)");

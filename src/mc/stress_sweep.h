@@ -47,7 +47,7 @@ struct StressReport {
   long long steps = 0;      // physics steps of this invocation
 };
 
-long gridPointCount(const std::vector<GridAxis>& grid);
+long gridPointCount(const std::vector<GridAxis>& grid);  // saturates above the limit of 100,000 runs
 // The parameter values of grid point `point` (the first axis varies fastest).
 std::vector<double> gridPoint(const std::vector<GridAxis>& grid, long point);
 

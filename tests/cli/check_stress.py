@@ -118,6 +118,8 @@ bad = [
     (["--grid", "alpha_deg=1:x:1"], "not a number"),
     (["--grid", "alpha_deg=90", "--event", "landing"], "landing"),
     ([], "--grid"),
+    (["--grid", "alpha_deg=0:99999:1", "--grid", "beta_deg=0:99999:1", "--grid", "p_dps=0:99999:1",
+      "--grid", "q_dps=0:99999:1", "--grid", "r_dps=0:99999:1"], "more than 100000 runs"),
 ]
 for extra, named in bad:
     r = run("stress", scene, *extra, "--out", fresh("bad"), "--no-plots")
