@@ -60,13 +60,11 @@ std::string manifestJson(const ScenarioSpec& nominal, const StressOptions& o, co
     j += "]}";
   }
   j += "],\n  \"cases_per_point\": " + std::to_string(o.cases_per_point) + ",\n  \"seed\": " + std::to_string(o.seed) + ",\n";
+  // The riser lines, labelled as the simulation labels its canopies (name_1, name_2, ...).
   std::vector<std::string> risers;
-  for (const std::string& label : riserLabels(nominal)) {
-    for (const ParachuteSpec& p : nominal.parachutes) {
-      if (p.riser.line && label.rfind(p.name + "_", 0) == 0 && label.find_first_not_of("0123456789", p.name.size() + 1) == std::string::npos) {
-        risers.push_back(jsonQuoted(label));
-      }
-    }
+  for (const ParachuteSpec& p : nominal.parachutes) {
+    if (!p.riser.line) continue;
+    for (size_t i = 0; i < p.attach_m.size(); ++i) risers.push_back(jsonQuoted(p.name + "_" + std::to_string(i + 1)));
   }
   j += "  \"risers\": [" + joined(risers, ',') + "],\n";
   const SurfaceMap map = surfaceMap(model);

@@ -281,6 +281,12 @@ RiserLineState PhysicsWorld::riserLine(int handle) const {
   return r.line ? r.line->lineState() : RiserLineState{};
 }
 
+const std::vector<NodeContact>& PhysicsWorld::riserContacts(int handle) const {
+  static const std::vector<NodeContact> none;
+  const Impl::Riser& r = m_impl->risers.at(static_cast<size_t>(handle));
+  return r.line ? r.line->contacts() : none;
+}
+
 void PhysicsWorld::addContactShape(int body, std::shared_ptr<const ContactShape> shape, const Vec3& origin_body_m) {
   Impl::Shape s;
   s.shape = std::move(shape);
@@ -382,6 +388,7 @@ void PhysicsWorld::Impl::placeShapes() {
     p.velocity_mps = fromBt(rb.getLinearVelocity());
     p.omega_radps = fromBt(rb.getAngularVelocity());
     p.acceleration_mps2 = fromBt(rb.getTotalForce() * rb.getInvMass());
+    p.turning_speed_mps = p.omega_radps.norm() * (p.shape->boundRadius() + (p.cg_m - p.origin_m).norm());
     placed.push_back(p);
   }
 }

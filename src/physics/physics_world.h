@@ -31,6 +31,8 @@ class PhysicsWorld {
   int addRiserLine(int body_a, const Vec3& r_a_body, int body_b, const Vec3& r_b_body, const RiserLineParams& p);
   bool isLine(int riser) const;
   RiserLineState riserLine(int riser) const;  // empty for a two-point riser
+  // Its touching nodes after the last step, without copying the line (empty for a two-point riser).
+  const std::vector<NodeContact>& riserContacts(int riser) const;
   // Gives a body a solid that riser lines collide with; `origin_body_m` is the shape frame's origin
   // in body axes (from the CG), the shape's axes being the body's.
   void addContactShape(int body, std::shared_ptr<const ContactShape> shape, const Vec3& origin_body_m);

@@ -56,6 +56,7 @@ RiserLine::RiserLine(const RiserLineParams& params, const LineEnd& a, const Line
   m_prev_normal_N.assign(points, 0.0);
   m_prev_slip_mps.assign(points, 0.0);
   m_system.resize(n + 1);
+  m_length_m = pathLength();
 }
 
 RiserLine::RiserLine(const RiserLineParams& params, const LineEnd& a, const LineEnd& b, const std::vector<Vec3>& inner_m)
@@ -67,6 +68,7 @@ RiserLine::RiserLine(const RiserLineParams& params, const LineEnd& a, const Line
     m_x[i + 1] = inner_m[i];
     m_v[i + 1].setZero();
   }
+  m_length_m = pathLength();
 }
 
 // A node leaves the bag when the bag is a segment's length beyond the last node out; it leaves on
@@ -92,17 +94,14 @@ void RiserLine::findContacts(double h, const std::vector<PlacedShape>& shapes) {
   for (int i = 1; i <= deployed; ++i) {
     const size_t ii = static_cast<size_t>(i);
     Contact& c = m_contacts[ii];
-    for (size_t s = 0; s < shapes.size(); ++s) {
-      const PlacedShape& ps = shapes[s];
+    for (const PlacedShape& ps : shapes) {
       const Vec3 local = ps.rotation.transpose() * (m_x[ii] - ps.origin_m);
-      const double reach = kContactMargin + 2 * h * ((m_v[ii] - ps.velocity_mps).norm() +
-                                                     ps.omega_radps.norm() * (ps.shape->boundRadius() + (ps.cg_m - ps.origin_m).norm()));
+      const double reach = kContactMargin + 2 * h * ((m_v[ii] - ps.velocity_mps).norm() + ps.turning_speed_mps);
       if ((local - ps.shape->boundCentre()).norm() - ps.shape->boundRadius() - m_params.radius_m > reach) continue;
       const ContactQuery q = ps.shape->query(local);
       const double gap = std::max(q.distance_m - m_params.radius_m, -h * kMaxRecoverySpeed);
       if (gap > reach || (c.candidate && gap >= c.gap_m)) continue;
       c.candidate = true;
-      c.shape = static_cast<int>(s);
       c.body = ps.body;
       c.zone = q.zone;
       c.gap_m = gap;
@@ -252,27 +251,26 @@ const LineForces& RiserLine::step(double h, const LineEnd& a, const LineEnd& b, 
     s.a = h * k + m_c * nn_t;
   }
   findContacts(h, shapes);
-  m_forces.solves = 0;
   for (int solve = 0; solve < kMaxSolves; ++solve) {
     assemble(h, a, b, gravity, air);
     m_system.solve(m_solution);
-    ++m_forces.solves;
     if (!updateActiveSets(h, solve + 1 < kFreeSolves)) break;
     if (solve + 1 == kMaxSolves) {  // the last sets found are the ones used: solve once more with them
       assemble(h, a, b, gravity, air);
       m_system.solve(m_solution);
-      ++m_forces.solves;
     }
   }
-  finish(h, shapes);
+  finish(h);
   twist(h, a, b);
+  m_length_m = pathLength();
   return m_forces;
 }
 
-void RiserLine::finish(double h, const std::vector<PlacedShape>& shapes) {
+void RiserLine::finish(double h) {
   const int n = m_params.segments;
   const int deployed = deployedCount();
   m_forces.on_shapes.clear();
+  m_touching.clear();
   m_forces.end_a_N.setZero();
   m_forces.end_b_N.setZero();
   for (size_t j = 0; j < m_segments.size(); ++j) {
@@ -299,7 +297,17 @@ void RiserLine::finish(double h, const std::vector<PlacedShape>& shapes) {
       m_prev_normal_N[ii] = c.normal_N;
       m_prev_slip_mps[ii] = c.slip_mps;
       const Vec3 on_node = c.normal_N * c.normal - c.damper_Nspm * slip;
-      m_forces.on_shapes.push_back({shapes[static_cast<size_t>(c.shape)].body, c.point_world, -on_node});
+      m_forces.on_shapes.push_back({c.body, c.point_world, -on_node});
+      NodeContact nc;
+      nc.node = i;
+      nc.body = c.body;
+      nc.zone = c.zone;
+      nc.point_shape_m = c.point_shape;
+      nc.point_world_m = c.point_world;
+      nc.normal_N = c.normal_N;
+      nc.friction_N = c.friction_N;
+      nc.slip_mps = c.slip_mps;
+      m_touching.push_back(nc);
     }
     m_v[ii] = m_solution[ii];
     m_x[ii] += h * m_solution[ii];
@@ -331,12 +339,18 @@ RiserState RiserLine::state() const {
   s.twist_torque_Nm = m_forces.twist_torque_Nm;
   s.end_a_m = m_x.front();
   s.end_b_m = m_x.back();
-  // The length along the line out of the bag, then on to the bag (before all of it is out, this is
-  // shorter than the rest length: no line stretch before the last node leaves).
-  const size_t out = static_cast<size_t>(m_stowed > 0 ? deployedCount() : m_params.segments);
-  for (size_t i = 0; i < out; ++i) s.length_m += (m_x[i + 1] - m_x[i]).norm();
-  if (m_stowed > 0) s.length_m += (m_x.back() - m_x[out]).norm();
+  s.length_m = m_length_m;
   return s;
+}
+
+// The length along the line out of the bag, then on to the bag (before all of it is out, this is
+// shorter than the rest length: no line stretch before the last node leaves).
+double RiserLine::pathLength() const {
+  double length = 0;
+  const size_t out = static_cast<size_t>(m_stowed > 0 ? deployedCount() : m_params.segments);
+  for (size_t i = 0; i < out; ++i) length += (m_x[i + 1] - m_x[i]).norm();
+  if (m_stowed > 0) length += (m_x.back() - m_x[out]).norm();
+  return length;
 }
 
 RiserLineState RiserLine::lineState() const {
@@ -345,20 +359,7 @@ RiserLineState RiserLine::lineState() const {
   s.stowed_nodes = m_stowed;
   s.tension_N.reserve(m_segments.size());
   for (const Segment& seg : m_segments) s.tension_N.push_back(seg.tension_N);
-  for (size_t i = 0; i < m_contacts.size(); ++i) {
-    const Contact& c = m_contacts[i];
-    if (!c.active) continue;
-    NodeContact nc;
-    nc.node = static_cast<int>(i);
-    nc.body = c.body;
-    nc.zone = c.zone;
-    nc.point_shape_m = c.point_shape;
-    nc.point_world_m = c.point_world;
-    nc.normal_N = c.normal_N;
-    nc.friction_N = c.friction_N;
-    nc.slip_mps = c.slip_mps;
-    s.contacts.push_back(nc);
-  }
+  s.contacts = m_touching;
   return s;
 }
 

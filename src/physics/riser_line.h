@@ -58,6 +58,9 @@ struct PlacedShape {
   Vec3 velocity_mps = Vec3::Zero();
   Vec3 omega_radps = Vec3::Zero();
   Vec3 acceleration_mps2 = Vec3::Zero();
+  // The fastest any point of the shape moves by the body's turning, |omega| times the reach of the
+  // shape from the CG (m/s): part of how far a node must be looked for.
+  double turning_speed_mps = 0;
 };
 
 struct LineAir {
@@ -77,7 +80,6 @@ struct LineForces {
     Vec3 force_N = Vec3::Zero();
   };
   std::vector<OnShape> on_shapes;
-  int solves = 0;  // linear solves this step took (the benchmark's cost measure)
 };
 
 class RiserLine {
@@ -94,13 +96,14 @@ class RiserLine {
   // The two-point riser's view: the tension at end A, the path length, the ends.
   RiserState state() const;
   RiserLineState lineState() const;
+  // The touching nodes after the last step (lineState().contacts without copying the line).
+  const std::vector<NodeContact>& contacts() const { return m_touching; }
   const RiserLineParams& params() const { return m_params; }
 
  private:
   struct Contact {
     bool candidate = false, active = false;
-    int shape = -1;  // index into this step's placed shapes
-    int body = -1;
+    int body = -1;   // the shape's
     int zone = -1;
     Vec3 normal = Vec3::UnitX(), point_shape = Vec3::Zero(), point_world = Vec3::Zero();
     Vec3 surface_velocity = Vec3::Zero();
@@ -123,7 +126,8 @@ class RiserLine {
   void assemble(double h, const LineEnd& a, const LineEnd& b, const Vec3& gravity, const LineAir& air);
   bool updateActiveSets(double h, bool may_leave);
   void twist(double h, const LineEnd& a, const LineEnd& b);
-  void finish(double h, const std::vector<PlacedShape>& shapes);
+  void finish(double h);
+  double pathLength() const;
 
   RiserLineParams m_params;
   double m_segment_length;     // L0 / N
@@ -133,6 +137,8 @@ class RiserLine {
   std::vector<Vec3> m_solution;
   std::vector<Segment> m_segments;
   std::vector<Contact> m_contacts;  // per point (only inner nodes touch)
+  std::vector<NodeContact> m_touching;  // the active ones after the step, in node order
+  double m_length_m = 0;                // along the line out of the bag, then to the bag
   std::vector<double> m_prev_normal_N, m_prev_slip_mps;  // friction's estimates, carried between steps
   int m_stowed = 0;
   double m_twist_rad = 0;

@@ -8,13 +8,15 @@ bool CaseResult::riserContact() const {
   return std::any_of(contacts.begin(), contacts.end(), [](const ContactRecord& r) { return r.loaded; });
 }
 
-std::vector<std::string> CaseResult::contactZones() const {
+std::vector<std::string> loadedZones(const std::vector<ContactRecord>& records) {
   std::vector<std::string> zones;
-  for (const ContactRecord& r : contacts) {
+  for (const ContactRecord& r : records) {
     if (r.loaded && std::find(zones.begin(), zones.end(), r.zone) == zones.end()) zones.push_back(r.zone);
   }
   return zones;
 }
+
+std::vector<std::string> CaseResult::contactZones() const { return loadedZones(contacts); }
 
 double CaseResult::peakContactForce() const {
   double peak = 0;

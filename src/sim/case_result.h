@@ -86,5 +86,7 @@ struct CaseResult {
 };
 
 std::string_view outcomeName(Outcome o);
+// The zones of the loaded records: distinct, in the order first touched.
+std::vector<std::string> loadedZones(const std::vector<ContactRecord>& records);
 
 }  // namespace chutesim

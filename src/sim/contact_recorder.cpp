@@ -9,8 +9,8 @@ const std::string& ContactRecorder::zoneName(int zone) const {
   return zone >= 0 && zone < static_cast<int>(m_zones.size()) ? m_zones[static_cast<size_t>(zone)] : unknown;
 }
 
-void ContactRecorder::update(double t, double h, const std::string& riser, const RiserLineState& line, int body,
-                             double threshold_N) {
+void ContactRecorder::update(double t, double h, const std::string& riser, const std::vector<NodeContact>& contacts,
+                             int body, double threshold_N) {
   // Per zone this step: the normal force of all the riser's nodes on it, and the sums that give the
   // normal-force-weighted sliding speed and the rubbing power.
   struct ZoneStep {
@@ -18,7 +18,7 @@ void ContactRecorder::update(double t, double h, const std::string& riser, const
   };
   std::map<int, ZoneStep> zones;
   std::vector<std::tuple<std::string, int, int>> touched;
-  for (const NodeContact& c : line.contacts) {
+  for (const NodeContact& c : contacts) {
     if (c.body != body) continue;
     ZoneStep& z = zones[c.zone];
     z.normal += c.normal_N;
@@ -91,11 +91,7 @@ void ContactRecorder::closeAll() {
   m_open.clear();
 }
 
-std::vector<std::string> ContactRecorder::loadedZones() const {
-  CaseResult r;
-  r.contacts = m_records;
-  return r.contactZones();
-}
+std::vector<std::string> ContactRecorder::loadedZones() const { return chutesim::loadedZones(m_records); }
 
 void ContactRecorder::writeInto(CaseResult& result) const {
   result.contacts = m_records;

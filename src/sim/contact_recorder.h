@@ -17,9 +17,10 @@ class ContactRecorder {
  public:
   explicit ContactRecorder(std::vector<std::string> zone_names = {}) : m_zones(std::move(zone_names)) {}
 
-  // The line's state after a step of h ending at t (only contacts on `body`, the capsule, count).
-  // A record is `loaded` once the riser presses on the zone with threshold_N or more.
-  void update(double t_s, double h_s, const std::string& riser, const RiserLineState& line, int body, double threshold_N);
+  // A line's touching nodes after a step of h ending at t (only contacts on `body`, the capsule,
+  // count). A record is `loaded` once the riser presses on the zone with threshold_N or more.
+  void update(double t_s, double h_s, const std::string& riser, const std::vector<NodeContact>& contacts, int body,
+              double threshold_N);
   // Closes every open interval (end of the run, or the riser is gone).
   void closeAll();
   void closeRiser(const std::string& riser);

@@ -760,7 +760,8 @@ void Simulation::step() {
 void Simulation::recordContacts() {
   for (const Canopy& c : m_canopies) {
     if (c.riser < 0 || !m_world->riserActive(c.riser) || !m_world->isLine(c.riser)) continue;
-    m_contacts.update(time(), m_h, c.label, m_world->riserLine(c.riser), m_capsule, c.spec->riser.line->contact_threshold_N);
+    m_contacts.update(time(), m_h, c.label, m_world->riserContacts(c.riser), m_capsule,
+                      c.spec->riser.line->contact_threshold_N);
   }
 }
 

@@ -122,14 +122,6 @@ CapstanResult runCapstan(double mu, double theta, int segments, double h_s) {
   return out;
 }
 
-// The discrete capstan: over a polygonal wrap of m equal turns d = theta / m, each node holds
-// T_out / T_in = (1 + mu tan(d/2)) / (1 - mu tan(d/2)) at the point of sliding (force balance at
-// a node: normal (T_in + T_out) sin(d/2), friction mu times it).
-double discreteCapstan(double mu, double theta, int turns) {
-  const double t = mu * std::tan(theta / turns / 2);
-  return std::pow((1 + t) / (1 - t), turns);
-}
-
 }  // namespace
 
 TEST_CASE("riser line: a hanging weight has the two-point riser's steady tension and stretch") {
@@ -221,8 +213,6 @@ TEST_CASE("riser line: the capstan error shrinks as the segments and the step ar
     previous_n = e;
   }
   CHECK(previous_n < 0.01);
-  // The discrete capstan itself tends to exp(mu theta).
-  CHECK(discreteCapstan(0.5, std::numbers::pi, 1000) == doctest::Approx(std::exp(0.5 * std::numbers::pi)).epsilon(1e-5));
 }
 
 TEST_CASE("riser line: a line pulled straight away from a drum never touches it") {
