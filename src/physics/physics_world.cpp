@@ -355,11 +355,15 @@ void PhysicsWorld::step(double h) {
     btRigidBody& rb = *b.rigid;
     if (rb.getInvMass() > 0) rb.applyCentralForce(btVector3(0, 0, -m_impl->gravity * b.weight_mass_kg));
   }
-  // A step in which a two-point riser snatches is flown in substeps, the forces applied so far held
-  // over each (riser_constraint.h).
+  // A step in which a riser snatches is flown in substeps, the forces applied so far held over each
+  // (snatch_timing.h).
   double wanted = h;
   for (const auto& r : m_impl->risers) {
-    if (r.active && r.constraint) wanted = std::min<double>(wanted, r.constraint->stepWanted(h));
+    if (!r.active) continue;
+    if (r.constraint) wanted = std::min<double>(wanted, r.constraint->stepWanted(h));
+    if (r.line) {
+      wanted = std::min(wanted, r.line->stepWanted(h, m_impl->lineEnd(r.body_a, r.pivot_a), m_impl->lineEnd(r.body_b, r.pivot_b)));
+    }
   }
   const int substeps = wanted < h ? std::min(kMaxSubsteps, static_cast<int>(std::ceil(h / wanted))) : 1;
   for (auto& r : m_impl->risers) r.step_peak_N = 0.0;  // riser() reports at least the last tension

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "physics/body_point.h"
+#include "physics/snatch_timing.h"
 
 namespace chutesim {
 
@@ -30,14 +31,6 @@ RiserConstraint::RiserConstraint(const RiserConstraint& other, btRigidBody& a, b
       m_twist_impulse(other.m_twist_impulse),
       m_snatch_left_s(other.m_snatch_left_s),
       m_tau_s(other.m_tau_s) {}
-
-namespace {
-// How a snatch is resolved (riser_constraint.h): the fine steps last this many axial time
-// constants after a line stretch, each time constant flown in at least this many substeps (BE's
-// first-order error on the snatch peak is about h / tau: 1 % here).
-constexpr btScalar kSnatchTimeConstants = 6;
-constexpr btScalar kSubstepsPerTimeConstant = 100;
-}  // namespace
 
 // From end A to end B, world axes, with the ends' lever arms.
 btVector3 RiserConstraint::separation(btVector3& ra, btVector3& rb) const {
@@ -70,13 +63,6 @@ RiserConstraint::Axial RiserConstraint::axial() const {
   return x;
 }
 
-btScalar RiserConstraint::timeConstant(btScalar w) const {
-  const btScalar c = m_params.damping_Nspm * w, k = m_params.stiffness_Npm * w;
-  btScalar tau = c > 0 ? 1 / c : btScalar(1e30);
-  if (k > 0) tau = std::min(tau, 1 / std::sqrt(k));
-  return tau;
-}
-
 btScalar RiserConstraint::stepWanted(btScalar h) const {
   btScalar tau = m_snatch_left_s > 0 ? m_tau_s : 0;
   if (tau == 0) {
@@ -86,9 +72,9 @@ btScalar RiserConstraint::stepWanted(btScalar h) const {
     const Axial x = axial();
     // A slack riser that reaches its length within this step.
     if (!x.valid || x.stretch >= 0 || x.stretch + h * (x.stretch_rate + h * x.a_ext) <= 0) return h;
-    tau = timeConstant(x.w);
+    tau = snatch::timeConstant(m_params, x.w);
   }
-  return std::min(h, tau / kSubstepsPerTimeConstant);
+  return std::min(h, tau / snatch::kSubstepsPerTimeConstant);
 }
 
 void RiserConstraint::prepare(btScalar h) {
@@ -114,8 +100,8 @@ void RiserConstraint::prepare(btScalar h) {
   if (free_stretch <= 0) return;
   if (x.stretch < 0) {
     // Line stretch within this step: the snatch is flown on fine steps from here.
-    m_tau_s = timeConstant(x.w);
-    m_snatch_left_s = kSnatchTimeConstants * m_tau_s;
+    m_tau_s = snatch::timeConstant(m_params, x.w);
+    m_snatch_left_s = snatch::kTimeConstants * m_tau_s;
   }
   const btScalar k = m_params.stiffness_Npm;
   const btScalar kc = k * h + m_params.damping_Nspm;

@@ -16,10 +16,8 @@
 //   e'(T) = e'_free - h^2 w T < 0   the damper would pull the ends past the rest length: T is cut
 //                         to e'_free / (h^2 w), so that the riser ends the step exactly at its length.
 //
-// Line stretch (a snatch) is resolved on finer steps: a step in which a slack riser reaches its
-// length, and the following kSnatchTimeConstants time constants of its axial mode, are flown by the
-// world in substeps of at most 1/kSubstepsPerTimeConstant of tau = min(1/(c w), 1/sqrt(k w)), so the
-// snatch peak c v (massless riser, eq. of a two-body spring-damper) is resolved to about 1 %.
+// Line stretch (a snatch) is resolved on finer steps (snatch_timing.h), so the snatch peak c v
+// (massless riser, eq. of a two-body spring-damper) is resolved to about 1 %.
 //
 // Twist (a second row, angular only): the relative rotation theta of B about the axis is restored by
 // k_t = T * twist_arm (multifilar pendulum, T r^2 / L), in the same backward-Euler form:
@@ -63,7 +61,6 @@ class RiserConstraint : public btTypedConstraint {
   Axial axial() const;
   btVector3 separation(btVector3& ra, btVector3& rb) const;
   // tau = min(1/(c w), 1/sqrt(k w)) of the axial mode, s.
-  btScalar timeConstant(btScalar w) const;
 
   btVector3 m_pivot_a;  // body A principal frame, from its CG
   btVector3 m_pivot_b;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "physics/snatch_timing.h"
+
 namespace chutesim {
 namespace {
 
@@ -29,6 +31,15 @@ constexpr int kFreeSolves = 8;
 constexpr int kMaxSolves = 40;
 // Friction estimates that move by less than this fraction need no further re-solve.
 constexpr double kFrictionSettled = 1e-2;
+// The segments' springs are linearised about the end-of-step chords of the last solve (Newton's
+// method on the backward-Euler step); the step is done when, on every pulling segment, the linear
+// force differs from the exact end-of-step force by less than the force of this strain on the whole
+// riser (k L0 times it: about 12 N on the drogue's). A segment turning by theta in a step is
+// longer at its end than the linear model says by L theta^2 / 2: at a fine division (short L) and
+// a whipping line, that error would otherwise be taken as stretch, one step after another.
+constexpr double kLinearisationStrain = 1e-5;
+// A segment within this fraction of its length of its rest length counts as taut (pulls()).
+constexpr double kTautMargin = 1e-9;
 
 Mat3 outer(const Vec3& n) { return n * n.transpose(); }
 
@@ -87,6 +98,26 @@ void RiserLine::payOut(const LineEnd& b) {
   }
 }
 
+// The line a bag strips leaves it at the bag's speed and is stopped by the line already out, so the
+// line's end at the bag is pulled toward it by the momentum flux rho v^2, v the bag's speed away from
+// that end (the pick-up force of a chain drawn off a heap: Cayley, "On a class of dynamical problems",
+// Proc. R. Soc. 8, 1857). A node paid out takes its neighbour's velocity (payOut); this pull gives the
+// line back, spread over the step, the momentum the node would have brought out of the bag, and holds
+// the line laid out behind the bag against the air (without it the free end whips, the finer the
+// line the faster, and the deployment does not converge with the segment count).
+void RiserLine::payoutPull(const LineEnd& b) {
+  m_payout_pull_N.setZero();
+  const int deployed = deployedCount();
+  if (m_stowed == 0 || deployed == 0) return;
+  const size_t last = static_cast<size_t>(deployed);
+  const Vec3 d = b.position_m - m_x[last];
+  const double dist = d.norm();
+  if (dist <= 1e-9) return;
+  const Vec3 u = d / dist;
+  const double v = std::max(u.dot(b.velocity_mps - m_v[last]), 0.0);
+  m_payout_pull_N = m_params.mass_per_length_kgpm * v * v * u;
+}
+
 void RiserLine::findContacts(double h, const std::vector<PlacedShape>& shapes) {
   for (Contact& c : m_contacts) c = Contact{};
   if (shapes.empty()) return;
@@ -126,7 +157,7 @@ void RiserLine::assemble(double h, const LineEnd& a, const LineEnd& b, const Vec
   // The segments' spring force at the start of the step, and their implicit blocks.
   const auto pull = [&](int j) -> Vec3 {
     const Segment& s = m_segments[static_cast<size_t>(j)];
-    return s.active ? Vec3(m_k * s.stretch * s.n) : Vec3::Zero();
+    return s.active ? s.pull : Vec3::Zero();
   };
   const auto block = [&](int j) -> Mat3 {
     const Segment& s = m_segments[static_cast<size_t>(j)];
@@ -167,6 +198,7 @@ void RiserLine::assemble(double h, const LineEnd& a, const LineEnd& b, const Vec
       d += h * beta * across;
       r += h * beta * (across * air.wind_mps);
     }
+    if (i == deployed && m_stowed > 0) r += h * m_payout_pull_N;
     const Contact& c = m_contacts[ii];
     if (c.active) {
       const Mat3 nn = outer(c.normal);
@@ -189,9 +221,9 @@ bool RiserLine::updateActiveSets(double h, bool may_leave) {
   for (size_t j = 0; j < m_segments.size(); ++j) {
     Segment& s = m_segments[j];
     if (!s.exists) continue;
-    const double rate = s.n.dot(m_solution[j + 1] - m_solution[j]);
-    const double tension = m_k * (s.stretch + h * rate) + m_c * rate;
-    const bool pulls = (s.stretch + h * rate > 0 && tension > 0) || (s.active && !may_leave);
+    const Vec3 dv = m_solution[j + 1] - m_solution[j];
+    const double length = (s.start + h * dv).norm();  // at the end of the step
+    const bool pulls = taut(s, h, length) || (s.active && !may_leave);
     if (pulls != s.active) changed = true;
     s.active = pulls;
   }
@@ -229,32 +261,36 @@ const LineForces& RiserLine::step(double h, const LineEnd& a, const LineEnd& b, 
     m_v[static_cast<size_t>(i)] = b.velocity_mps;
   }
   payOut(b);
+  m_snatch_left_s = std::max(m_snatch_left_s - h, 0.0);
+  if (reachesLength(h, a, b)) {
+    m_tau_s = snatchTimeConstant(a, b);
+    m_snatch_left_s = snatch::kTimeConstants * m_tau_s;
+  }
   const int deployed = deployedCount();
+  payoutPull(b);
   for (int j = 0; j < n; ++j) {
     Segment& s = m_segments[static_cast<size_t>(j)];
     const size_t jj = static_cast<size_t>(j);
     s = Segment{};
     s.exists = j < deployed || (j == deployed && m_stowed == 0);
     if (!s.exists) continue;
-    const Vec3 d = m_x[jj + 1] - m_x[jj];
-    s.length = d.norm();
-    if (s.length <= 1e-9) {
+    s.start = m_x[jj + 1] - m_x[jj];
+    const double length = s.start.norm();
+    if (length <= 1e-9) {
       s.exists = false;
       continue;
     }
-    s.n = d / s.length;
-    s.stretch = s.length - m_segment_length;
-    const double rate = s.n.dot(m_v[jj + 1] - m_v[jj]);
-    s.active = s.stretch + h * rate > 0 && m_k * (s.stretch + h * rate) + m_c * rate > 0;
-    const Mat3 nn_t = outer(s.n);
-    const Mat3 k = m_k * nn_t + (std::max(m_k * s.stretch, 0.0) / s.length) * (Mat3::Identity() - nn_t);
-    s.a = h * k + m_c * nn_t;
+    s.start_length = length;
+    linearise(s, h, Vec3::Zero());
+    s.active = taut(s, h, (s.start + h * (m_v[jj + 1] - m_v[jj])).norm());  // at the present velocities
   }
   findContacts(h, shapes);
   for (int solve = 0; solve < kMaxSolves; ++solve) {
     assemble(h, a, b, gravity, air);
     m_system.solve(m_solution);
-    if (!updateActiveSets(h, solve + 1 < kFreeSolves)) break;
+    const bool sets_moved = updateActiveSets(h, solve + 1 < kFreeSolves);
+    if (!sets_moved && linearisationHolds(h)) break;
+    relinearise(h);
     if (solve + 1 == kMaxSolves) {  // the last sets found are the ones used: solve once more with them
       assemble(h, a, b, gravity, air);
       m_system.solve(m_solution);
@@ -265,6 +301,32 @@ const LineForces& RiserLine::step(double h, const LineEnd& a, const LineEnd& b, 
   m_length_m = pathLength();
   return m_forces;
 }
+
+// Whether the chord between the ends, short of snatch::kReachFraction of the length now, gets there
+// over the step at the ends' present velocities and accelerations.
+bool RiserLine::reachesLength(double h, const LineEnd& a, const LineEnd& b) const {
+  const double reach = snatch::kReachFraction * m_params.riser.length_m;
+  const Vec3 chord = b.position_m - a.position_m;
+  if (chord.norm() >= reach) return false;
+  const Vec3 free_end = chord + h * (b.velocity_mps - a.velocity_mps + h * (b.acceleration_mps2 - a.acceleration_mps2));
+  return free_end.norm() >= reach;
+}
+
+// The snatch's axial time constant with the ends' inverse masses along the chord (the line's own
+// mass is left out: it only slows the snatch).
+double RiserLine::snatchTimeConstant(const LineEnd& a, const LineEnd& b) const {
+  const Vec3 chord = b.position_m - a.position_m;
+  const double length = chord.norm();
+  const Vec3 u = length > 1e-9 ? Vec3(chord / length) : Vec3::UnitX();
+  return snatch::timeConstant(m_params.riser, u.dot((a.point_inverse_mass + b.point_inverse_mass) * u));
+}
+
+double RiserLine::stepWanted(double h, const LineEnd& a, const LineEnd& b) const {
+  double tau = m_snatch_left_s > 0 ? m_tau_s : 0;
+  if (tau == 0 && reachesLength(h, a, b)) tau = snatchTimeConstant(a, b);
+  return tau > 0 ? std::min(h, tau / snatch::kSubstepsPerTimeConstant) : h;
+}
+
 
 void RiserLine::finish(double h) {
   const int n = m_params.segments;
@@ -277,7 +339,7 @@ void RiserLine::finish(double h) {
     Segment& s = m_segments[j];
     s.tension_N = 0;
     if (!s.active) continue;
-    const Vec3 force = m_k * s.stretch * s.n + s.a * (m_solution[j + 1] - m_solution[j]);  // on point j
+    const Vec3 force = s.pull + s.a * (m_solution[j + 1] - m_solution[j]);  // on point j, as solved
     s.tension_N = std::max(s.n.dot(force), 0.0);
     if (j == 0) m_forces.end_a_N = force;
     if (static_cast<int>(j) == n - 1) m_forces.end_b_N = -force;
@@ -312,6 +374,63 @@ void RiserLine::finish(double h) {
     m_v[ii] = m_solution[ii];
     m_x[ii] += h * m_solution[ii];
   }
+}
+
+// A segment's tension at the end of the step, at end length l' (riser_line.h): the spring on the
+// end-of-step stretch and the damper on the length gained over the step, l' - l (s.start_length):
+//   T(l') = k (l' - L0/N) + c (l' - l) / h.
+double RiserLine::tensionAt(const Segment& s, double h, double end_length_m) const {
+  return m_k * (end_length_m - m_segment_length) + m_c * (end_length_m - s.start_length) / h;
+}
+
+// The segment's force on point j, T(|d'|) d'/|d'| with d' = start + h dv', linearised about the
+// end-of-step chord d_lin = start + h dv_lin (Newton's point), with its Jacobian there
+//   K = (k + c/h) n n^T + (T / l)(I - n n^T)   (the second term the geometric stiffness, T >= 0):
+//   force on point j = T n + h K (dv' - dv_lin) = pull + a dv'.
+// About the start of the step (dv_lin = 0) this is the first solve's linearisation (riser_line.h).
+void RiserLine::linearise(Segment& s, double h, const Vec3& dv_lin) const {
+  const Vec3 chord = s.start + h * dv_lin;
+  const double length = chord.norm();
+  if (length <= 1e-9) return;  // the ends meet: keep the last linearisation (a slack segment)
+  s.length = length;
+  s.n = chord / length;
+  s.stretch = length - m_segment_length;
+  const double tension = tensionAt(s, h, length);
+  const Mat3 nn_t = outer(s.n);
+  s.a = h * ((m_k + m_c / h) * nn_t + (std::max(tension, 0.0) / length) * (Mat3::Identity() - nn_t));
+  s.pull = tension * s.n - s.a * dv_lin;
+}
+
+// Taut at the end of the step, at end length l': stretched, and pulling. A segment at its rest
+// length to within kTautMargin counts as taut (a line laid straight at its length, as a bag strips
+// it, takes up a pull at once along all of it; its force at that margin is below k_seg times it).
+bool RiserLine::taut(const Segment& s, double h, double end_length_m) const {
+  const double margin = kTautMargin * m_segment_length;
+  return end_length_m - m_segment_length > -margin && tensionAt(s, h, end_length_m) > -m_k * margin;
+}
+
+void RiserLine::relinearise(double h) {
+  for (size_t j = 0; j < m_segments.size(); ++j) {
+    Segment& s = m_segments[j];
+    if (s.exists) linearise(s, h, m_solution[j + 1] - m_solution[j]);
+  }
+}
+
+// Whether the last solve's linear forces are those of the end-of-step chords it reached, on every
+// pulling segment, to within kLinearisationStrain.
+bool RiserLine::linearisationHolds(double h) const {
+  const double tolerance_N = kLinearisationStrain * m_params.riser.stiffness_Npm * m_params.riser.length_m;
+  for (size_t j = 0; j < m_segments.size(); ++j) {
+    const Segment& s = m_segments[j];
+    if (!s.active) continue;
+    const Vec3 dv = m_solution[j + 1] - m_solution[j];
+    const Vec3 chord = s.start + h * dv;
+    const double length = chord.norm();
+    if (length <= 1e-9) continue;
+    const Vec3 exact = tensionAt(s, h, length) * (chord / length);
+    if ((exact - (s.pull + s.a * dv)).norm() > tolerance_N) return false;
+  }
+  return true;
 }
 
 void RiserLine::twist(double h, const LineEnd& a, const LineEnd& b) {

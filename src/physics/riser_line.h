@@ -4,18 +4,25 @@
 // returns to the bodies.
 //
 // The step is backward Euler on the whole line at once (Baraff and Witkin, "Large steps in cloth
-// simulation", SIGGRAPH 1998: implicit springs linearised about the start of the step). The unknowns
-// are the end-of-step velocities v' of every point: the two attach points (through each body's
-// point inverse mass W, so the line feels the capsule's and the canopy's inertia) and the inner
-// nodes (mass m = rho L0/N each). Segment j, between points j and j+1, with stretch e = L - L0/N:
-//   force on j = k e n + (h K + c n n^T)(v'_{j+1} - v'_j),   K = k n n^T + (k e / L)(I - n n^T)
-// (the second term of K is the geometric stiffness that makes the taut line's sideways waves
-// implicit too). Every point couples only to its neighbours, so the system is block tridiagonal and
-// is solved in O(N) (engine-notes.md: per-segment explicit springs blew up at 5 ms).
+// simulation", SIGGRAPH 1998: implicit springs). The unknowns are the end-of-step velocities v' of
+// every point: the two attach points (through each body's point inverse mass W, so the line feels
+// the capsule's and the canopy's inertia) and the inner nodes (mass m = rho L0/N each). Segment j,
+// between points j and j+1, of length l now and l' = |d + h (v'_{j+1} - v'_j)| at the end of the
+// step, pulls with T(l') = k (l' - L0/N) + c (l' - l)/h: the spring on the end-of-step stretch, the
+// damper on the length gained over the step (so the stretch a turning segment gains is damped as
+// well). Its force T n' is linearised about the last solve's end-of-step chord (linearise():
+// Newton's method, re-solved until the linear forces are the exact ones to kLinearisationStrain),
+// with the geometric stiffness (T / l)(I - n n^T) that makes the taut line's sideways waves implicit
+// too. About the start of the step this is k e n + (h K + c n n^T)(v'_{j+1} - v'_j). Every point
+// couples only to its neighbours, so the system is block tridiagonal and is solved in O(N)
+// (engine-notes.md: per-segment explicit springs blew up at 5 ms).
 //
-// Tension only: a segment pulls only if it is stretched at the end of the step, e + h de'/dt > 0,
-// and its tension there, k (e + h de'/dt) + c de'/dt, is positive (its damper never pulls a slack
+// Tension only: a segment pulls only if it is stretched at the end of the step (to within
+// kTautMargin of its length) and its tension there is positive (its damper never pulls a slack
 // segment, nor pushes); which segments are taut is found by re-solving until the set stops changing.
+// While the line pays out, its end at the bag is pulled toward it by the momentum flux of the line
+// the bag strips (payoutPull()). A step in which the ends reach the length, and the snatch after it,
+// is flown in substeps (stepWanted(), snatch_timing.h).
 //
 // Contact: a node within reach of a shape this step (its signed distance minus the line's radius,
 // phi, smaller than what it and the shape can close in a step plus a margin) gets a speculative
@@ -92,6 +99,9 @@ class RiserLine {
 
   const LineForces& step(double h, const LineEnd& a, const LineEnd& b, const std::vector<PlacedShape>& shapes,
                          const Vec3& gravity_mps2, const LineAir& air);
+  // The substep this line asks for in a step of h with these ends (h itself when no snatch is
+  // near; snatch_timing.h): changes nothing.
+  double stepWanted(double h, const LineEnd& a, const LineEnd& b) const;
 
   // The two-point riser's view: the tension at end A, the path length, the ends.
   RiserState state() const;
@@ -113,21 +123,34 @@ class RiserLine {
   };
   struct Segment {
     bool exists = false, active = false;
+    Vec3 start = Vec3::UnitX();  // the chord j -> j+1 at the start of the step (m)
+    double start_length = 0;     // its length (m)
+    // The linearisation point (linearise()): the chord's length, direction and stretch there, and
+    // the force on point j as pull + a (v'_{j+1} - v'_j).
     Vec3 n = Vec3::UnitX();
     double length = 0, stretch = 0;
-    Mat3 a = Mat3::Zero();    // h K + c n n^T
+    Vec3 pull = Vec3::Zero();
+    Mat3 a = Mat3::Zero();    // h K
     double tension_N = 0;
   };
 
   int innerCount() const { return m_params.segments - 1; }
   int deployedCount() const { return innerCount() - m_stowed; }
   void payOut(const LineEnd& b);
+  void payoutPull(const LineEnd& b);
   void findContacts(double h, const std::vector<PlacedShape>& shapes);
   void assemble(double h, const LineEnd& a, const LineEnd& b, const Vec3& gravity, const LineAir& air);
   bool updateActiveSets(double h, bool may_leave);
+  void linearise(Segment& s, double h, const Vec3& dv_lin) const;
+  void relinearise(double h);
+  double tensionAt(const Segment& s, double h, double end_length_m) const;
+  bool taut(const Segment& s, double h, double end_length_m) const;
+  bool linearisationHolds(double h) const;
   void twist(double h, const LineEnd& a, const LineEnd& b);
   void finish(double h);
   double pathLength() const;
+  bool reachesLength(double h, const LineEnd& a, const LineEnd& b) const;
+  double snatchTimeConstant(const LineEnd& a, const LineEnd& b) const;
 
   RiserLineParams m_params;
   double m_segment_length;     // L0 / N
@@ -142,6 +165,9 @@ class RiserLine {
   std::vector<double> m_prev_normal_N, m_prev_slip_mps;  // friction's estimates, carried between steps
   int m_stowed = 0;
   double m_twist_rad = 0;
+  double m_snatch_left_s = 0;  // fine steps go on this much longer (s) after the ends reach the length
+  Vec3 m_payout_pull_N = Vec3::Zero();  // on the last node out, toward the bag (payoutPull)
+  double m_tau_s = 0;          // the axial time constant of that snatch
   BlockTridiagonal m_system;
   LineForces m_forces;
 };

@@ -8,6 +8,7 @@
 #include "aero/dryden_turbulence.h"
 #include "core/air_angles.h"
 #include "physics/physics_world.h"
+#include "physics/snatch_timing.h"
 #include "sim/canopy.h"
 #include "sim/flight_software.h"
 #include "core/number_format.h"
@@ -634,9 +635,12 @@ void Simulation::trackLoads(Canopy& c, const RiserState& riser, double t) {
       p.time_s = t;
     }
   };
-  // The snatch begins with the first pull at the riser's full length (a line paying out of its bag
-  // pulls a little before: that is not the snatch; a two-point riser pulls only at full length).
-  const bool stretched = riser.length_m >= c.spec->riser.length_m * (1.0 - 1e-9);
+  // The snatch begins with the first pull at the riser's full length: a two-point riser pulls only
+  // there; a line paying out of its bag, or laid in a bow by the air, pulls a little before, and its
+  // snatch begins once its ends are at its length (snatch_timing.h).
+  const double rest_m = c.spec->riser.length_m;
+  const bool stretched = c.spec->riser.line ? (riser.end_b_m - riser.end_a_m).norm() >= rest_m * snatch::kReachFraction
+                                            : riser.length_m >= rest_m * (1.0 - 1e-9);
   if (!c.pulled && !(riser.step_peak_N > 0 && stretched)) {
     // The riser's opening speed, kept until it first pulls: the snatch's c v (massless riser).
     const BodyState cap = m_world->body(m_capsule);

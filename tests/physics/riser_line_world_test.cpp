@@ -25,7 +25,7 @@ struct Snatch {
 // No gravity: a capsule at rest and a drogue pack leaving its attach point at 40 m/s, pulled by
 // `pull_N` (0: a free snatch; else standing in for its drag). Once the snatch has died out the
 // whole system accelerates at F / (M + m + m_line), so the riser holds M a at the capsule.
-Snatch snatch(int segments, double pull_N, double* mass_total) {
+Snatch snatch(int segments, double pull_N, double* mass_total, double h = kH, double duration_s = 20.0) {
   PhysicsWorld world(0.0);
   BodyDesc cap;
   cap.mass_kg = 9300;
@@ -49,11 +49,11 @@ Snatch snatch(int segments, double pull_N, double* mass_total) {
                                  : world.addRiser(capsule, attach, drogue, Vec3::Zero(), r);
   *mass_total = 9300 + 36 + (segments > 0 ? lp.mass_per_length_kgpm * r.length_m * (segments - 1) / segments : 0.0);
   Snatch out;
-  const int steps = static_cast<int>(20.0 / kH);
+  const int steps = static_cast<int>(duration_s / h);
   for (int k = 0; k < steps; ++k) {
     if (pull_N > 0) world.applyForce(drogue, Vec3(pull_N, 0, 0));
-    world.step(kH);
-    const double t = world.riser(riser).tension_N;
+    world.step(h);
+    const double t = world.riser(riser).step_peak_N;  // the largest over the step's substeps
     out.finite = out.finite && std::isfinite(t);
     out.peak_N = std::max(out.peak_N, t);
   }
@@ -95,20 +95,29 @@ TEST_CASE("riser line world: a snatch at the real mass ratio and step is stable,
   const Snatch line = snatch(40, 20000, &total);
   REQUIRE(line.finite);
   CHECK(line.steady_N == doctest::Approx(9300 * 20000 / total).epsilon(1e-6));
-  // The free snatch at 40 m/s against the massless closed form (80 kN here, the damper's c v at
-  // line stretch). The line's nodes make the snatch a wave with a front of finite steepness, so it
-  // comes in below that bound and approaches it as the segments shrink: measured -16 % at 40
-  // segments and -3 % at 160.
+}
+
+TEST_CASE("riser line world: a free snatch converges with the segments and the step, below the massless closed form") {
+  // The free snatch at 40 m/s (2 s: line stretch comes at 0.76 s). The massless riser's closed form
+  // is the damper's c v at line stretch, 80 kN; the line's own 3 kg, set moving by the snatch and
+  // stopped again, only takes from the pack's blow, so the line comes in below it. Measured: 74.7,
+  // 75.2, 77.0 and 74.9 kN at 20, 40, 160 and 640 segments at 2.5 ms; 76.6 and 75.7 kN at 0.5 and
+  // 0.25 ms (160 segments): all within 1.7 % of their mean, hence 3 % between any two.
+  double total = 0;
   const double mu = 9300.0 * 36 / (9300 + 36);
   const double reference = closedFormSnatchPeak(40000, 2000, mu, 40);
-  const Snatch coarse = snatch(40, 0, &total), fine = snatch(160, 0, &total);
+  const Snatch coarse = snatch(40, 0, &total, kH, 2.0), fine = snatch(160, 0, &total, kH, 2.0);
+  const Snatch short_step = snatch(160, 0, &total, kH / 5, 2.0);
   REQUIRE(coarse.finite);
   REQUIRE(fine.finite);
+  REQUIRE(short_step.finite);
   CAPTURE(reference);
-  CHECK(coarse.peak_N > 0.75 * reference);
-  CHECK(coarse.peak_N < 1.02 * reference);
-  CHECK(fine.peak_N > coarse.peak_N);
-  CHECK(fine.peak_N == doctest::Approx(reference).epsilon(0.06));
+  CAPTURE(coarse.peak_N);
+  CAPTURE(short_step.peak_N);
+  CHECK(fine.peak_N == doctest::Approx(coarse.peak_N).epsilon(0.03));
+  CHECK(fine.peak_N == doctest::Approx(short_step.peak_N).epsilon(0.03));
+  CHECK(fine.peak_N < reference);
+  CHECK(fine.peak_N > 0.85 * reference);
 }
 
 TEST_CASE("riser line world: a copy with lines and a contact shape steps on bit for bit") {
