@@ -260,9 +260,10 @@ const LineForces& RiserLine::step(double h, const LineEnd& a, const LineEnd& b, 
     m_x[static_cast<size_t>(i)] = b.position_m;
     m_v[static_cast<size_t>(i)] = b.velocity_mps;
   }
+  const bool was_stowed = m_stowed > 0;
   payOut(b);
   m_snatch_left_s = std::max(m_snatch_left_s - h, 0.0);
-  if (reachesLength(h, a, b)) {
+  if (reachesLength(h, a, b) || (was_stowed && m_stowed == 0)) {
     m_tau_s = snatchTimeConstant(a, b);
     m_snatch_left_s = snatch::kTimeConstants * m_tau_s;
   }
@@ -312,6 +313,15 @@ bool RiserLine::reachesLength(double h, const LineEnd& a, const LineEnd& b) cons
   return free_end.norm() >= reach;
 }
 
+// Whether the last of the line leaves the bag over the step (line stretch at the bag's end, where a
+// line laid in a bow snatches first): the bag, at its present velocity and acceleration, gets as
+// far from the last node out as the line still in it.
+bool RiserLine::paysOutLast(double h, const LineEnd& b) const {
+  if (m_stowed == 0) return false;
+  const Vec3 bag = b.position_m + h * (b.velocity_mps + h * b.acceleration_mps2);
+  return (bag - m_x[static_cast<size_t>(deployedCount())]).norm() > m_stowed * m_segment_length;
+}
+
 // The snatch's axial time constant with the ends' inverse masses along the chord (the line's own
 // mass is left out: it only slows the snatch).
 double RiserLine::snatchTimeConstant(const LineEnd& a, const LineEnd& b) const {
@@ -323,7 +333,7 @@ double RiserLine::snatchTimeConstant(const LineEnd& a, const LineEnd& b) const {
 
 double RiserLine::stepWanted(double h, const LineEnd& a, const LineEnd& b) const {
   double tau = m_snatch_left_s > 0 ? m_tau_s : 0;
-  if (tau == 0 && reachesLength(h, a, b)) tau = snatchTimeConstant(a, b);
+  if (tau == 0 && (reachesLength(h, a, b) || paysOutLast(h, b))) tau = snatchTimeConstant(a, b);
   return tau > 0 ? std::min(h, tau / snatch::kSubstepsPerTimeConstant) : h;
 }
 

@@ -150,6 +150,7 @@ class RiserLine {
   void finish(double h);
   double pathLength() const;
   bool reachesLength(double h, const LineEnd& a, const LineEnd& b) const;
+  bool paysOutLast(double h, const LineEnd& b) const;
   double snatchTimeConstant(const LineEnd& a, const LineEnd& b) const;
 
   RiserLineParams m_params;

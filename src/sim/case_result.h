@@ -23,9 +23,10 @@ struct RiserPeak {
   std::string name;      // e.g. "drogue_1"
   double tension_N = 0;  // peak over the run
   double time_s = 0;     // when it occurred
-  // The snatch: from the riser's first pull at its full length to the first trough of its tension
-  // (the pack or bag is up to speed) or until it goes slack. Then the opening of each stage (one
-  // per stage of the parachute, in order), as long as that stage is the canopy's.
+  // The snatch: from the riser's first pull at its full length (a line's: with its ends at 99 % of
+  // it) to the first trough of its tension down to half its peak (the pack or bag is up to speed)
+  // or until it goes slack. Then the opening of each stage (one per stage of the parachute, in
+  // order), as long as that stage is the canopy's.
   LoadPeak snatch;
   std::vector<LoadPeak> stages;
 };

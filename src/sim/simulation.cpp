@@ -627,6 +627,9 @@ void Simulation::updateMetrics() {
   }
 }
 
+// The snatch ends at a trough at most this fraction of its peak (trackLoads).
+constexpr double kSnatchTroughFraction = 0.5;
+
 // The snatch and the stages' openings, told apart (case_result.h, RiserPeak).
 void Simulation::trackLoads(Canopy& c, const RiserState& riser, double t) {
   const auto raise = [t](LoadPeak& p, double tension) {
@@ -652,9 +655,11 @@ void Simulation::trackLoads(Canopy& c, const RiserState& riser, double t) {
     c.snatching = true;
   }
   if (c.snatching) {
-    // Over at the first trough after the peak: the pack or bag is up to speed and the tension
-    // turns to follow the drag, or the riser went slack.
-    const bool turned = riser.tension_N > c.snatch_last_N && c.snatch_last_N < c.snatch.tension_N;
+    // Over at the first trough after the peak, down to at most half of it: the pack or bag is up to
+    // speed and the tension turns to follow the drag, or the riser went slack. (A line pulled
+    // straight out of a bow ripples on the way up as its segments come into line: not a trough.)
+    const bool turned = riser.tension_N > c.snatch_last_N && c.snatch_last_N < c.snatch.tension_N &&
+                        c.snatch_last_N <= kSnatchTroughFraction * c.snatch.tension_N;
     c.snatch_last_N = riser.tension_N;
     if (!turned && riser.tension_N > 0) {
       raise(c.snatch, riser.step_peak_N);
