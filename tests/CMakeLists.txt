@@ -37,3 +37,17 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/stress_work)
 add_test(NAME stress_plots
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_plot_stress.py ${CMAKE_CURRENT_BINARY_DIR}/plot_stress_work)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plot_stress_work)
+
+# Faults: a full disk (an LD_PRELOAD shim that fails writes with ENOSPC past a byte budget) in run,
+# mc, merge and stress; torn appended files; every failure one line naming the file, exit 1, and no
+# finished row lost (issue 13).
+# The shim is never instrumented: it is preloaded ahead of the sanitizer runtime.
+add_library(chutesim_full_disk_shim SHARED ${PROJECT_SOURCE_DIR}/tests/fault/full_disk_shim.cpp)
+target_link_libraries(chutesim_full_disk_shim PRIVATE ${CMAKE_DL_LIBS})
+set_property(TARGET chutesim_full_disk_shim PROPERTY COMPILE_OPTIONS "")
+set_property(TARGET chutesim_full_disk_shim PROPERTY LINK_OPTIONS "")
+add_test(NAME write_faults
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_write_faults.py
+                 $<TARGET_FILE:chutesim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/write_faults_work
+                 $<TARGET_FILE:chutesim_full_disk_shim>)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/write_faults_work)

@@ -11,6 +11,7 @@
 #include "cli/render_job.h"
 #include "cli/progress_bar.h"
 #include "cli/verbs.h"
+#include "core/output_file.h"
 #include "mc/campaign.h"
 #include "mc/campaign_files.h"
 #include "mc/campaign_summary.h"
@@ -94,7 +95,7 @@ int verbMc(const Args& args) {
   });
   const std::filesystem::path out(o.out_dir);
   const mc::CampaignSummary summary = mc::summarizeCases((out / "cases.csv").string());
-  std::ofstream((out / "summary.json").string(), std::ios::binary) << mc::summaryJson(summary);
+  writeAtomically((out / "summary.json").string(), mc::summaryJson(summary));
   std::cout << "chutesim mc: " << a.positional()[0] << "  shard " << o.shard_index << "/" << o.shard_count << ", "
             << report.cases_in_shard << " cases x " << o.strategies.size() << " strategies; " << report.rows_written
             << " rows flown, " << report.rows_resumed << " resumed, " << report.failures << " failed\n";

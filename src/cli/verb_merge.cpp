@@ -8,6 +8,7 @@
 
 #include "cli/arguments.h"
 #include "cli/verbs.h"
+#include "core/output_file.h"
 #include "mc/campaign_files.h"
 #include "mc/campaign_manifest.h"
 #include "mc/campaign_summary.h"
@@ -92,23 +93,23 @@ int verbMerge(const Args& args) {
   fs::create_directories(*out_dir);
   mc::writeManifest(manifest, (fs::path(*out_dir) / "campaign.json").string());
   {
-    std::ofstream out((fs::path(*out_dir) / "cases.csv").string(), std::ios::binary);
-    out << header << '\n';
+    std::string text = header + "\n";
     for (long k = 0; k < expected; ++k) {
       for (const std::string& s : strategies) {
         const auto it = rows.find({k, s});
-        if (it != rows.end()) out << it->second << '\n';
+        if (it != rows.end()) text += it->second + "\n";
       }
     }
+    writeAtomically((fs::path(*out_dir) / "cases.csv").string(), text);
   }
   std::sort(failure_rows.begin(), failure_rows.end());
   {
-    std::ofstream out((fs::path(*out_dir) / "failures.csv").string(), std::ios::binary);
-    out << mc::kFailuresHeader << '\n';
-    for (const std::string& f : failure_rows) out << f << '\n';
+    std::string text = std::string(mc::kFailuresHeader) + "\n";
+    for (const std::string& f : failure_rows) text += f + "\n";
+    writeAtomically((fs::path(*out_dir) / "failures.csv").string(), text);
   }
   const mc::CampaignSummary summary = mc::summarizeCases((fs::path(*out_dir) / "cases.csv").string());
-  std::ofstream((fs::path(*out_dir) / "summary.json").string(), std::ios::binary) << mc::summaryJson(summary);
+  writeAtomically((fs::path(*out_dir) / "summary.json").string(), mc::summaryJson(summary));
   std::cout << "chutesim merge: " << a.positional().size() << " folders, " << rows.size() << " rows, " << expected
             << " cases x " << strategies.size() << " strategies\n";
   mc::printSummary(summary, std::cout);

@@ -13,6 +13,7 @@
 #include "cli/arguments.h"
 #include "cli/child_process.h"
 #include "cli/verbs.h"
+#include "core/output_file.h"
 #include "core/number_format.h"
 #include "mc/campaign.h"
 #include "mc/campaign_files.h"
@@ -101,10 +102,10 @@ int verbPlot(const Args& args) {
     flyRecorded(flown, options, (case_dir / strategy).string());
   }
   // The strategies' thresholds, for the percentage figures.
-  std::ofstream((case_dir / "release_parameters.json").string(), std::ios::binary)
-      << "{\"trigger_pct\": " << formatNumber(model.scene.release.trigger_pct) << ", \"pitch_band_pct\": "
-      << formatNumber(model.scene.release.pitch_band_pct) << ", \"rate_hz\": " << formatNumber(model.scene.release.rate_hz)
-      << "}\n";
+  writeAtomically((case_dir / "release_parameters.json").string(),
+                  "{\"trigger_pct\": " + formatNumber(model.scene.release.trigger_pct) + ", \"pitch_band_pct\": " +
+                      formatNumber(model.scene.release.pitch_band_pct) + ", \"rate_hz\": " +
+                      formatNumber(model.scene.release.rate_hz) + "}\n");
   std::cout << "chutesim plot: case " << index << " flown by every strategy into " << case_dir.string() << "\n";
   std::cout.flush();  // before the child writes to the same stream
   const int rc = runProgram({plotPython(), plotScript(), dir.string(), "--case", std::to_string(index)});

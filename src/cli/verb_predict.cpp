@@ -3,10 +3,12 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <vector>
 
 #include "cli/arguments.h"
 #include "cli/verbs.h"
+#include "core/output_file.h"
 #include "core/number_format.h"
 #include "scene/scenario_reader.h"
 #include "sdr/predictor_strategy.h"
@@ -92,8 +94,7 @@ int verbPredict(const Args& args) {
             << ", \"energy_min_J\": " << formatNumber(p.energy_min_J) << ", \"steps\": " << p.steps
             << ", \"hit_limit\": " << (p.hit_limit ? "true" : "false") << "}\n";
   if (const auto file = a.value("curve")) {
-    std::ofstream out(*file, std::ios::binary);
-    if (!out) throw std::runtime_error("cannot write " + *file);
+    std::ostringstream out;
     out << "t_s,alpha_deg,beta_deg,p_dps,q_dps,r_dps,energy_J\n";
     for (const sdr::PredictedPoint& pt : curve) {
       out << formatNumber(pt.t_s) << ',' << formatNumber(pt.state.alpha * kRadToDeg) << ','
@@ -101,6 +102,7 @@ int verbPredict(const Args& args) {
           << formatNumber(pt.state.wy * kRadToDeg) << ',' << formatNumber(pt.state.wz * kRadToDeg) << ','
           << formatNumber(pt.energy_J) << '\n';
     }
+    writeAtomically(*file, out.str());
   }
   return 0;
 }

@@ -82,6 +82,7 @@ int verbRun(const Args& args) {
   }
   long rows = 0;
   const CaseResult result = flyRecorded(model, options, out.string(), &rows);
+  if (snapshots) snapshots->close();
   printSummaryTable(result, model, std::cout);
   std::cout << "  wrote " << (out / "timeseries.csv").string() << " (" << rows << " rows), events.csv, summary.json\n";
   if (result.outcome == Outcome::kNumericFault) {

@@ -13,9 +13,11 @@
 
 #include "core/input_error.h"
 #include "core/number_format.h"
+#include "core/output_file.h"
 #include "mc/campaign_files.h"
 #include "mc/campaign_manifest.h"
 #include "mc/dispersion.h"
+#include "mc/worker_pool.h"
 #include "sim/model.h"
 #include "sim/oracle.h"
 #include "sim/simulation.h"
@@ -120,15 +122,15 @@ CampaignReport runCampaign(const ScenarioSpec& nominal, const CampaignOptions& o
     const std::string differs = manifestDifference(readManifest(manifest_path), manifest, true);
     if (!differs.empty()) throw std::runtime_error("--resume: " + options.out_dir + " holds another campaign (" + differs + ")");
     done = finishedRows(cases_path, header);
+    keepFinishedFailures(failures_path, done);
     report.rows_resumed = static_cast<long>(done.size());
   } else {
-    std::ofstream(cases_path, std::ios::binary | std::ios::trunc) << header << '\n';
-    std::ofstream(failures_path, std::ios::binary | std::ios::trunc) << kFailuresHeader << '\n';
+    writeAtomically(cases_path, header + "\n");
+    writeAtomically(failures_path, std::string(kFailuresHeader) + "\n");
     writeManifest(manifest, manifest_path);
   }
-  std::ofstream cases(cases_path, std::ios::binary | std::ios::app);
-  std::ofstream failures(failures_path, std::ios::binary | std::ios::app);
-  if (!cases || !failures) throw std::runtime_error("cannot write " + options.out_dir);
+  OutputFile cases(cases_path, OutputFile::Mode::kAppend);
+  OutputFile failures(failures_path, OutputFile::Mode::kAppend);
 
   std::vector<long> mine;  // this shard's cases: index mod N == K
   for (long i = 0; i < options.cases; ++i) {
@@ -142,8 +144,8 @@ CampaignReport runCampaign(const ScenarioSpec& nominal, const CampaignOptions& o
   std::mutex io;
   std::atomic<size_t> next{0};
   long finished_rows = report.rows_resumed;
-  const auto worker = [&] {
-    for (size_t k = next++; k < mine.size(); k = next++) {
+  const auto worker = [&](const std::atomic<bool>& stop) {
+    for (size_t k = next++; k < mine.size() && !stop; k = next++) {
       const long case_index = mine[k];
       std::vector<std::string> pending;
       for (const std::string& s : options.strategies) {
@@ -180,26 +182,27 @@ CampaignReport runCampaign(const ScenarioSpec& nominal, const CampaignOptions& o
         }
       }
       const std::lock_guard<std::mutex> lock(io);
+      if (stop) return;  // another worker's write failed: nothing more is written
       report.steps_flown += steps_flown;
       report.steps_straight += steps_straight;
       for (const Finished& f : results) {
-        cases << f.row << '\n';
+        // Each row is on disk before the next is counted (a torn tail is cut on resume).
+        cases.write(f.row + "\n");
+        cases.flush();
         if (!f.failure.empty()) {
-          failures << f.failure << '\n';
+          failures.write(f.failure + "\n");
+          failures.flush();
           ++report.failures;
         }
         ++report.rows_written;
         ++finished_rows;
       }
-      cases.flush();
-      failures.flush();
       if (progress) progress(finished_rows, total_rows);
     }
   };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::max(options.threads, 1); ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
+  runWorkers(options.threads, worker);
+  cases.close();
+  failures.close();
   return report;
 }
 

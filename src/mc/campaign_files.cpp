@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "core/number_format.h"
+#include "core/output_file.h"
 
 namespace chutesim::mc {
 namespace {
@@ -172,6 +173,24 @@ std::set<std::pair<long, std::string>> finishedRows(const std::string& path, con
   }
   if (first) throw std::runtime_error(path + ": empty; run without --resume");
   return done;
+}
+
+void keepFinishedFailures(const std::string& path, const std::set<std::pair<long, std::string>>& done) {
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  std::string kept = std::string(kFailuresHeader) + "\n";
+  size_t pos = text.find('\n');  // past the header
+  while (pos != std::string::npos && pos + 1 < text.size()) {
+    const size_t start = pos + 1;
+    pos = text.find('\n', start);
+    if (pos == std::string::npos) break;  // a torn tail: no newline
+    const std::string line = text.substr(start, pos - start);
+    const std::vector<std::string> f = splitCsv(line);
+    if (f.size() < 2 || f[0].empty() || f[0].find_first_not_of("0123456789") != std::string::npos) continue;
+    if (done.count({std::stol(f[0]), f[1]})) kept += line + "\n";
+  }
+  writeAtomically(path, kept);
 }
 
 std::vector<CaseMin> completedMins(const std::string& cases_csv) {

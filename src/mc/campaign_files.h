@@ -42,6 +42,10 @@ std::string failureRow(long case_index, const std::string& strategy, std::uint64
 // off the file. Throws std::runtime_error if the header differs (another scene or other dispersions).
 std::set<std::pair<long, std::string>> finishedRows(const std::string& path, const std::string& header);
 
+// On resume, failures.csv keeps only the complete rows of cases already finished (`done`): a torn
+// tail is cut, and the failures of cases flown again are not kept twice. Written atomically.
+void keepFinishedFailures(const std::string& path, const std::set<std::pair<long, std::string>>& done);
+
 // The min total AoA of every completed row of a cases.csv, in file order.
 struct CaseMin {
   long case_index = 0;

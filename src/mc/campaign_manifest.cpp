@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/json_string.h"
+#include "core/output_file.h"
 #include "core/number_format.h"
 
 namespace chutesim::mc {
@@ -42,11 +43,7 @@ std::string manifestJson(const CampaignManifest& m) {
          formatNumber(m.oracle_grid_s) + "\n}\n";
 }
 
-void writeManifest(const CampaignManifest& m, const std::string& path) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << manifestJson(m);
-  if (!out) throw std::runtime_error("cannot write " + path);
-}
+void writeManifest(const CampaignManifest& m, const std::string& path) { writeAtomically(path, manifestJson(m)); }
 
 CampaignManifest readManifest(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -14,10 +14,12 @@
 
 #include "core/json_string.h"
 #include "core/number_format.h"
+#include "core/output_file.h"
 #include "core/units.h"
 #include "mc/campaign.h"
 #include "mc/campaign_files.h"
 #include "mc/dispersion.h"
+#include "mc/worker_pool.h"
 #include "sim/model.h"
 #include "sim/simulation.h"
 #include "sim/surface_map.h"
@@ -155,7 +157,7 @@ void keepFinishedContacts(const std::string& path, const std::set<std::pair<long
     if (f.size() >= 2 && done.count({std::stol(f[0]), f[1]})) kept += line + "\n";
   }
   in.close();
-  std::ofstream(path, std::ios::binary | std::ios::trunc) << (first ? std::string(kContactsHeader) + "\n" : kept);
+  writeAtomically(path, first ? std::string(kContactsHeader) + "\n" : kept);
 }
 
 // grid.csv from runs.csv: per point, its cases, failures, cases with contact, the largest peak
@@ -188,7 +190,7 @@ void writeGridCsv(const StressOptions& o, const std::string& runs_path, const st
     p.peak = std::max(p.peak, std::stod(f[k + 4]));
     p.damage = std::max(p.damage, std::stod(f[k + 5]));
   }
-  std::ofstream out(grid_path, std::ios::binary | std::ios::trunc);
+  std::ostringstream out;
   out << "point";
   for (const GridAxis& a : o.grid) out << ',' << a.name;
   out << ",cases,failed_cases,contact_cases,peak_contact_force_N,riser_damage_J,contact_zones\n";
@@ -200,6 +202,7 @@ void writeGridCsv(const StressOptions& o, const std::string& runs_path, const st
     out << ',' << p.cases << ',' << p.failed << ',' << p.contact << ',' << (all_failed ? "nan" : formatNumber(p.peak)) << ','
         << (all_failed ? "nan" : formatNumber(p.damage)) << ',' << joined(p.zones, ';') << '\n';
   }
+  writeAtomically(grid_path, out.str());
 }
 
 }  // namespace
@@ -287,19 +290,18 @@ StressReport runStress(const ScenarioSpec& nominal, const StressOptions& o, cons
     keepFinishedContacts(contacts_path, done);
     report.runs_resumed = static_cast<long>(done.size());
   } else {
-    std::ofstream(manifest_path, std::ios::binary | std::ios::trunc) << manifest;
-    std::ofstream(runs_path, std::ios::binary | std::ios::trunc) << header << '\n';
-    std::ofstream(contacts_path, std::ios::binary | std::ios::trunc) << kContactsHeader << '\n';
+    writeAtomically(manifest_path, manifest);
+    writeAtomically(runs_path, header + "\n");
+    writeAtomically(contacts_path, std::string(kContactsHeader) + "\n");
   }
-  std::ofstream runs(runs_path, std::ios::binary | std::ios::app);
-  std::ofstream contacts(contacts_path, std::ios::binary | std::ios::app);
-  if (!runs || !contacts) throw std::runtime_error("cannot write " + o.out_dir);
+  OutputFile runs(runs_path, OutputFile::Mode::kAppend);
+  OutputFile contacts(contacts_path, OutputFile::Mode::kAppend);
 
   std::mutex io;
   std::atomic<long> next{0};
   long finished = report.runs_resumed;
-  const auto worker = [&] {
-    for (long k = next++; k < report.runs; k = next++) {
+  const auto worker = [&](const std::atomic<bool>& stop) {
+    for (long k = next++; k < report.runs && !stop; k = next++) {
       const long point = k / o.cases_per_point, c = k % o.cases_per_point;
       if (done.count({point, std::to_string(c)})) continue;
       const std::vector<double> values = gridPoint(o.grid, point);
@@ -320,9 +322,10 @@ StressReport runStress(const ScenarioSpec& nominal, const StressOptions& o, cons
         r.diagnostic = e.what();
       }
       const std::lock_guard<std::mutex> lock(io);
-      contacts << contact_text;
+      if (stop) return;  // another worker's write failed: nothing more is written
+      contacts.write(contact_text);
       contacts.flush();
-      runs << runsRow(point, c, values, r) << '\n';
+      runs.write(runsRow(point, c, values, r) + "\n");
       runs.flush();
       report.steps += r.steps;
       ++report.runs_written;
@@ -331,11 +334,9 @@ StressReport runStress(const ScenarioSpec& nominal, const StressOptions& o, cons
       if (progress) progress(finished, report.runs);
     }
   };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::max(o.threads, 1); ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
+  runWorkers(o.threads, worker);
   runs.close();
+  contacts.close();
   writeGridCsv(o, runs_path, (fs::path(o.out_dir) / "grid.csv").string());
   return report;
 }

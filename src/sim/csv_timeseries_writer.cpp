@@ -7,9 +7,7 @@
 
 namespace chutesim {
 
-CsvTimeseriesWriter::CsvTimeseriesWriter(const std::string& path) : m_out(path, std::ios::binary) {
-  if (!m_out) throw std::runtime_error("cannot write " + path);
-}
+CsvTimeseriesWriter::CsvTimeseriesWriter(const std::string& path) : m_out(path) {}
 
 void CsvTimeseriesWriter::columns(const std::vector<std::string>& names) {
   m_line.clear();

@@ -4,20 +4,16 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/json_string.h"
 #include "core/number_format.h"
+#include "core/output_file.h"
 #include "sim/csv_timeseries_writer.h"
 
 namespace chutesim {
 namespace {
-
-std::ofstream openOut(const std::string& path) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error("cannot write " + path);
-  return out;
-}
 
 
 // A JSON number; JSON has no NaN or infinity, so those become null.
@@ -37,16 +33,17 @@ bool landingReported(const CaseResult& r, const Model& m) {
 }
 
 void writeEventsCsv(const CaseResult& r, const std::string& path) {
-  std::ofstream out = openOut(path);
+  std::ostringstream out;
   out << "t_s,event,subject,alt_m,detail\n";
   for (const Event& e : r.events) {
     out << formatNumber(e.t_s) << ',' << csvField(e.name) << ',' << csvField(e.subject) << ','
         << formatNumber(e.altitude_m) << ',' << csvField(e.detail) << '\n';
   }
+  writeAtomically(path, out.str());
 }
 
 void writeContactsCsv(const CaseResult& r, const std::string& path) {
-  std::ofstream out = openOut(path);
+  std::ostringstream out;
   out << "riser,node,zone,t_start_s,t_end_s,x_m,y_m,z_m,peak_normal_N,slide_m,damage_J\n";
   for (const ContactInterval& c : r.contact_intervals) {
     out << csvField(c.riser) << ',' << c.node << ',' << csvField(c.zone) << ',' << formatNumber(c.start_s) << ','
@@ -54,10 +51,11 @@ void writeContactsCsv(const CaseResult& r, const std::string& path) {
         << formatNumber(c.point_m.z()) << ',' << formatNumber(c.peak_normal_N) << ',' << formatNumber(c.slide_m) << ','
         << formatNumber(c.damage_J) << '\n';
   }
+  writeAtomically(path, out.str());
 }
 
 void writeOracleCsv(const OracleResult& oracle, const std::string& path) {
-  std::ofstream out = openOut(path);
+  std::ostringstream out;
   out << "offset_s,release_command_time_s,min_alpha_total_deg,apex_forward,outcome,best\n";
   for (size_t i = 0; i < oracle.trials.size(); ++i) {
     const OracleTrial& t = oracle.trials[i];
@@ -65,6 +63,7 @@ void writeOracleCsv(const OracleResult& oracle, const std::string& path) {
         << formatNumber(t.min_alpha_total_deg) << ',' << (t.apex_forward ? 1 : 0) << ',' << outcomeName(t.outcome) << ','
         << (static_cast<int>(i) == oracle.best ? 1 : 0) << '\n';
   }
+  writeAtomically(path, out.str());
 }
 
 std::string summaryJson(const CaseResult& r, const Model& m) {
@@ -157,8 +156,7 @@ std::string summaryJson(const CaseResult& r, const Model& m) {
 }
 
 void writeSummaryJson(const CaseResult& r, const Model& m, const std::string& path) {
-  std::ofstream out = openOut(path);
-  out << summaryJson(r, m);
+  writeAtomically(path, summaryJson(r, m));
 }
 
 void printSummaryTable(const CaseResult& r, const Model& m, std::ostream& out) {
@@ -233,6 +231,7 @@ CaseResult flyRecorded(const Model& model, RunOptions options, const std::string
   CsvTimeseriesWriter series((std::filesystem::path(dir) / "timeseries.csv").string());
   options.sink = &series;
   CaseResult result = Simulation(model, options).run();
+  series.close();
   if (model.scene.release.strategy == "oracle") result.strategy = "oracle";
   writeEventsCsv(result, (std::filesystem::path(dir) / "events.csv").string());
   writeSummaryJson(result, model, (std::filesystem::path(dir) / "summary.json").string());

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <fstream>
 #include <stdexcept>
 
 #include "core/input_error.h"
@@ -74,12 +75,11 @@ std::vector<std::string> split(const std::string& line) {
 
 }  // namespace
 
-SnapshotFileWriter::SnapshotFileWriter(const std::string& path) : m_out(path, std::ios::binary | std::ios::trunc) {
-  if (!m_out) throw std::runtime_error("cannot write " + path);
+SnapshotFileWriter::SnapshotFileWriter(const std::string& path) : m_out(path) {
 }
 
 void SnapshotFileWriter::snapshot(const render::Snapshot& s) {
-  if (m_rows == 0) m_out << kMagic << '\n' << header(s) << '\n';
+  if (m_rows == 0) m_out << std::string(kMagic) + "\n" + header(s) + "\n";
   m_line.clear();
   appendNumber(m_line, s.t_s);
   m_line += ',';

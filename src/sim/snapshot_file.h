@@ -3,22 +3,23 @@
 // rendered later (`chutesim render --from DIR`). One row per snapshot; per canopy a block of columns
 // named "<label>.<field>" and per riser "<label>.riser.<field>"; numbers in their shortest
 // round-trip form, so a re-read snapshot is bit-identical to the recorded one.
-#include <fstream>
 #include <string>
 #include <vector>
 
+#include "core/output_file.h"
 #include "sim/snapshot_sink.h"
 
 namespace chutesim {
 
 class SnapshotFileWriter : public SnapshotSink {
  public:
-  explicit SnapshotFileWriter(const std::string& path);  // throws std::runtime_error if unwritable
+  explicit SnapshotFileWriter(const std::string& path);  // throws WriteError if unwritable
   void snapshot(const render::Snapshot& s) override;
   long long rows() const { return m_rows; }
+  void close() { m_out.close(); }  // throws WriteError
 
  private:
-  std::ofstream m_out;
+  OutputFile m_out;
   std::string m_line;
   long long m_rows = 0;
 };

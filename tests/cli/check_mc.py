@@ -61,7 +61,16 @@ check(rows(two) == reference, "1 and 2 threads give identical rows")
 killed = fresh("killed")
 p = subprocess.Popen([chutesim, "mc", scene, "--cases", "8", "--strategies", "time,baseline", "--out", killed,
                       "--threads", "1"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-time.sleep(0.8)
+# Killed once it has finished a row (a condition, not a time: the machine may be loaded).
+cases_file = os.path.join(killed, "cases.csv")
+def finished_rows():
+    try:
+        with open(cases_file) as f:
+            return sum(1 for line in f if line.endswith("\n")) - 1
+    except FileNotFoundError:
+        return -1
+while finished_rows() < 1 and p.poll() is None:
+    time.sleep(0.01)
 p.send_signal(signal.SIGKILL)
 p.wait()
 with open(os.path.join(killed, "cases.csv"), "a") as f:

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <unistd.h>
 
 #include "core/input_error.h"
@@ -73,6 +74,7 @@ TEST_CASE("snapshots: what the executive records is the truth, and snapshots.csv
     options.snapshots = &tee;
     options.snapshot_every = 40;  // 10 Hz keeps the test short
     Simulation(model, options).run();
+    file.close();
   }
   read = readSnapshots(path);
   std::filesystem::remove(path);
@@ -121,6 +123,7 @@ TEST_CASE("snapshots: riser lines, their touching segments and the zones hit com
     options.snapshots = &tee;
     options.snapshot_every = 20;
     Simulation(model, options).run();
+    file.close();
   }
   const std::vector<render::Snapshot> read = readSnapshots(path);
   std::filesystem::remove(path);

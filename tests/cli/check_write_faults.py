@@ -1,0 +1,171 @@
+#!/usr/bin/env python3
+"""Write faults end to end (issue 13), run by ctest: a full disk under run, mc, merge and stress, and
+a torn failures.csv on resume. A full disk is the LD_PRELOAD shim tests/fault/full_disk_shim.cpp:
+past CHUTESIM_FAULT_WRITE_BYTES bytes to regular files, writes fail with ENOSPC. Every failure must
+be exit 1 and one line naming the file and the system's reason; a file complete only at the end is
+absent or whole, never torn; no temporary file is left; and no finished row is lost (a resume on a
+disk with room again gives the uninterrupted campaign's rows).
+
+Usage: check_write_faults.py CHUTESIM_BINARY SOURCE_DIR WORK_DIR SHIM_LIBRARY
+Every program is started with an argument vector (never a shell string).
+"""
+import csv
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+chutesim, source, work, shim = sys.argv[1], os.path.abspath(sys.argv[2]), sys.argv[3], sys.argv[4]
+failures = []
+
+
+def check(condition, what):
+    print(("ok   " if condition else "FAIL ") + what)
+    if not condition:
+        failures.append(what)
+
+
+def fresh(name):
+    path = os.path.join(work, name)
+    shutil.rmtree(path, ignore_errors=True)
+    return path
+
+
+def run(args, limit=None):
+    env = dict(os.environ)
+    if limit is not None:
+        env["LD_PRELOAD"] = shim
+        env["CHUTESIM_FAULT_WRITE_BYTES"] = str(limit)
+        # The shim is preloaded ahead of a sanitizer build's runtime.
+        env["ASAN_OPTIONS"] = (env.get("ASAN_OPTIONS", "") + ":verify_asan_link_order=0").lstrip(":")
+    return subprocess.run([chutesim, *args], capture_output=True, text=True, timeout=1800, env=env)
+
+
+def write_error(r, verb, folder, what):
+    """Exit 1 and exactly one line: 'chutesim VERB: cannot write <a file in folder>: No space left on device'."""
+    lines = [line for line in r.stderr.splitlines() if line.strip()]
+    one = lines[0] if lines else ""
+    check(r.returncode == 1 and len(lines) == 1 and one.startswith(f"chutesim {verb}: cannot write {folder}")
+          and one.endswith("No space left on device"), f"{what}: exit {r.returncode}, {lines[:2]}")
+
+
+def whole_or_absent(folder, names, what):
+    """Files complete only at the end are whole JSON/CSV or absent; no temporary file is left."""
+    left = [f for _, _, files in os.walk(folder) for f in files if f.endswith(".partial")]
+    check(not left, f"{what}: no temporary file left ({left})")
+    for name in names:
+        path = os.path.join(folder, name)
+        if not os.path.exists(path):
+            continue
+        with open(path) as f:
+            text = f.read()
+        if name.endswith(".json"):
+            try:
+                json.loads(text)
+                ok = True
+            except ValueError:
+                ok = False
+        else:
+            ok = text.endswith("\n")
+        check(ok, f"{what}: {name} is whole ({len(text)} bytes)")
+
+
+def folder_bytes(folder):
+    return sum(os.path.getsize(os.path.join(d, f)) for d, _, files in os.walk(folder) for f in files)
+
+
+def rows(folder):
+    """cases.csv rows sorted by (case, strategy), without wall_time_s."""
+    with open(os.path.join(folder, "cases.csv"), newline="") as f:
+        r = list(csv.reader(f))
+    header, body = r[0], r[1:]
+    wall = header.index("wall_time_s")
+    return sorted((row[:wall] + row[wall + 1:] for row in body), key=lambda row: (int(row[0]), row[1]))
+
+
+os.makedirs(work, exist_ok=True)
+
+# --- run: the disk fills during the time history, and at the very end (summary.json).
+nominal = os.path.join(source, "scenes", "nominal.xml")
+ok_dir = fresh("run_ok")
+check(run(["run", nominal, "--out", ok_dir]).returncode == 0, "run with room on the disk")
+total = folder_bytes(ok_dir)
+for limit, what in [(0, "an empty disk"), (total // 2, "full mid time history"), (total - 10, "full at summary.json")]:
+    d = fresh(f"run_full_{limit}")
+    os.makedirs(d)
+    r = run(["run", nominal, "--out", d], limit)
+    write_error(r, "run", d, f"run, {what}")
+    check("wrote" not in r.stdout, f"run, {what}: no 'wrote' line")
+    whole_or_absent(d, ["summary.json", "events.csv"], f"run, {what}")
+
+# --- mc: the disk fills mid campaign; a resume with room gives the uninterrupted campaign.
+campaign = os.path.join(source, "scenes", "campaigns", "drogue_failure.xml")
+mc_args = ["mc", campaign, "--cases", "6", "--strategies", "time,baseline", "--threads", "2"]
+reference_dir = fresh("mc_ok")
+check(run([*mc_args, "--out", reference_dir]).returncode == 0, "mc with room on the disk")
+reference = rows(reference_dir)
+cases_bytes = os.path.getsize(os.path.join(reference_dir, "cases.csv"))
+full_mc = fresh("mc_full")
+r = run([*mc_args, "--out", full_mc], cases_bytes // 2)
+write_error(r, "mc", full_mc, "mc, full mid campaign")
+whole_or_absent(full_mc, ["summary.json", "campaign.json"], "mc, full mid campaign")
+with open(os.path.join(full_mc, "cases.csv")) as f:
+    kept = f.read()
+check(0 < kept.count("\n") - 1 < len(reference), f"mc, full mid campaign: some rows finished ({kept.count(chr(10)) - 1})")
+r = run([*mc_args, "--out", full_mc, "--resume"])
+check(r.returncode == 0 and rows(full_mc) == reference,
+      "mc --resume with room again: the uninterrupted campaign's rows, none lost, none twice")
+full_end = fresh("mc_full_at_summary")
+r = run([*mc_args, "--out", full_end], folder_bytes(reference_dir) - 10)
+write_error(r, "mc", full_end, "mc, full at summary.json")
+whole_or_absent(full_end, ["summary.json", "campaign.json"], "mc, full at summary.json")
+check(rows(full_end) == reference, "mc, full at summary.json: every row was finished and kept")
+
+# --- resume repairs failures.csv: a torn tail is cut, failures of cases flown again are not kept twice.
+torn = fresh("mc_torn_failures")
+check(run([*mc_args, "--out", torn]).returncode == 0, "mc for the torn failures.csv")
+with open(os.path.join(torn, "cases.csv")) as f:
+    lines = f.read().splitlines(True)
+with open(os.path.join(torn, "cases.csv"), "w") as f:
+    f.writelines(line for line in lines if not line.startswith("5,"))  # case 5 to fly again
+with open(os.path.join(torn, "failures.csv"), "a") as f:
+    f.write('0,time,1,"kept: case 0 is finished"\n5,time,1,"dropped: case 5 flies again"\n3,base')
+r = run([*mc_args, "--out", torn, "--resume"])
+with open(os.path.join(torn, "failures.csv")) as f:
+    failures_text = f.read()
+check(r.returncode == 0 and failures_text.endswith("\n") and "kept: case 0" in failures_text
+      and "dropped" not in failures_text and "3,base" not in failures_text,
+      f"resume repairs failures.csv: {failures_text.splitlines()[1:]}")
+check(rows(torn) == reference, "resume after a torn failures.csv: the uninterrupted campaign's rows")
+
+# --- merge: the disk is full from the start.
+shards = []
+for k in range(2):
+    d = fresh(f"shard_{k}")
+    check(run(["mc", campaign, "--cases", "6", "--strategies", "time,baseline", "--shard", f"{k}/2", "--out", d]).returncode == 0,
+          f"shard {k}/2")
+    shards.append(d)
+merged = fresh("merged_full")
+r = run(["merge", *shards, "--out", merged, "--cases", "6"], 0)
+write_error(r, "merge", merged, "merge on a full disk")
+whole_or_absent(merged, ["summary.json", "campaign.json", "cases.csv", "failures.csv"], "merge on a full disk")
+
+# --- stress: the disk fills mid sweep.
+short = os.path.join(work, "cdt2_short.xml")
+with open(short, "w") as f:
+    f.write('<?xml version="1.0"?>\n<scene title="CDT-2-like, 4 s">\n'
+            f'  <include file="{os.path.join(source, "scenes", "stress", "cdt2_like.xml")}"/>\n'
+            '  <sequence max_time="4 s"/>\n</scene>\n')
+sweep = ["stress", short, "--grid", "alpha_deg=140,180", "--event", "drogue_mortar", "--threads", "1", "--no-plots"]
+sweep_ok = fresh("stress_ok")
+check(run([*sweep, "--out", sweep_ok]).returncode == 0, "stress with room on the disk")
+sweep_full = fresh("stress_full")
+r = run([*sweep, "--out", sweep_full], folder_bytes(sweep_ok) - 10)
+write_error(r, "stress", sweep_full, "stress, full at the end")
+whole_or_absent(sweep_full, ["stress.json", "grid.csv"], "stress, full at the end")
+
+if failures:
+    print(f"{len(failures)} check(s) failed")
+    sys.exit(1)
+print("all write-fault checks passed")
