@@ -7,6 +7,7 @@
 
 #include "cli/arguments.h"
 #include "cli/verbs.h"
+#include "core/folder_lock.h"
 #include "core/input_error.h"
 
 namespace {
@@ -54,6 +55,9 @@ int main(int argc, char** argv) {
       return v.fn(args);
     } catch (const chutesim::InputError& e) {
       std::cerr << "chutesim: " << e.what() << "\n";
+      return chutesim::kExitInputError;
+    } catch (const chutesim::FolderBusy& e) {
+      std::cerr << "chutesim " << verb << ": " << e.what() << "\n";
       return chutesim::kExitInputError;
     } catch (const chutesim::cli::UsageError& e) {
       std::cerr << "chutesim " << verb << ": " << e.message << " (see chutesim " << verb << " --help)\n";

@@ -11,6 +11,7 @@
 #include "cli/render_job.h"
 #include "cli/progress_bar.h"
 #include "cli/verbs.h"
+#include "core/folder_lock.h"
 #include "core/output_file.h"
 #include "mc/campaign.h"
 #include "mc/campaign_files.h"
@@ -88,6 +89,7 @@ int verbMc(const Args& args) {
   o.resume = a.has("resume");
   o.seed = a.unsignedValue("seed", 1);
   const ScenarioSpec scene = readScenario(a.positional()[0]);
+  const FolderLock lock(o.out_dir, "chutesim mc");
 
   ProgressBar bar("mc");
   const mc::CampaignReport report = mc::runCampaign(scene, o, [&bar](long done, long total) {

@@ -8,6 +8,7 @@
 
 #include "cli/arguments.h"
 #include "cli/verbs.h"
+#include "core/folder_lock.h"
 #include "core/output_file.h"
 #include "mc/campaign_files.h"
 #include "mc/campaign_manifest.h"
@@ -90,7 +91,7 @@ int verbMerge(const Args& args) {
       if (!rows.count({k, s})) gaps.push_back(std::to_string(k) + " " + s);
     }
   }
-  fs::create_directories(*out_dir);
+  const FolderLock lock(*out_dir, "chutesim merge");
   mc::writeManifest(manifest, (fs::path(*out_dir) / "campaign.json").string());
   {
     std::string text = header + "\n";

@@ -17,6 +17,7 @@
 #include "cli/child_process.h"
 #include "cli/progress_bar.h"
 #include "cli/verbs.h"
+#include "core/folder_lock.h"
 #include "mc/stress_sweep.h"
 #include "scene/scenario_reader.h"
 
@@ -71,6 +72,7 @@ int verbStress(const Args& args) {
   o.resume = a.has("resume");
   const ScenarioSpec scene = readScenario(a.positional()[0]);
   o.event = a.value("event").value_or(scene.impose ? scene.impose->event : "release");
+  const FolderLock lock(o.out_dir, "chutesim stress");  // through the plots, which write there too
 
   ProgressBar bar("stress");
   const auto start = std::chrono::steady_clock::now();

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Write faults end to end (issue 13), run by ctest: a full disk under run, mc, merge and stress, and
-a torn failures.csv on resume. A full disk is the LD_PRELOAD shim tests/fault/full_disk_shim.cpp:
+"""Write faults end to end (issue 13), run by ctest: a full disk under run, mc, merge and stress, a
+torn failures.csv on resume, and two commands on one folder. A full disk is the LD_PRELOAD shim tests/fault/full_disk_shim.cpp:
 past CHUTESIM_FAULT_WRITE_BYTES bytes to regular files, writes fail with ENOSPC. Every failure must
 be exit 1 and one line naming the file and the system's reason; a file complete only at the end is
 absent or whole, never torn; no temporary file is left; and no finished row is lost (a resume on a
@@ -15,6 +15,7 @@ import os
 import shutil
 import subprocess
 import sys
+import time
 
 chutesim, source, work, shim = sys.argv[1], os.path.abspath(sys.argv[2]), sys.argv[3], sys.argv[4]
 failures = []
@@ -72,7 +73,9 @@ def whole_or_absent(folder, names, what):
 
 
 def folder_bytes(folder):
-    return sum(os.path.getsize(os.path.join(d, f)) for d, _, files in os.walk(folder) for f in files)
+    """The bytes the outputs take (the folder's lock file is not an output)."""
+    return sum(os.path.getsize(os.path.join(d, f)) for d, _, files in os.walk(folder) for f in files
+               if f != ".chutesim.lock")
 
 
 def rows(folder):
@@ -164,6 +167,38 @@ sweep_full = fresh("stress_full")
 r = run([*sweep, "--out", sweep_full], folder_bytes(sweep_ok) - 10)
 write_error(r, "stress", sweep_full, "stress, full at the end")
 whole_or_absent(sweep_full, ["stress.json", "grid.csv"], "stress, full at the end")
+
+# --- one command per folder: a second mc, stress or merge into a held folder is refused at once,
+# naming the holder; the lock goes with its process (kill -9), so a resume then proceeds.
+held = fresh("held")
+first = subprocess.Popen([chutesim, "mc", campaign, "--cases", "100000", "--strategies", "time", "--threads", "1",
+                          "--out", held], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+lock_file = os.path.join(held, ".chutesim.lock")
+def holder_line():
+    try:
+        with open(lock_file) as f:
+            return f.read()
+    except FileNotFoundError:
+        return ""
+while f"pid {first.pid}," not in holder_line() and first.poll() is None:
+    time.sleep(0.01)  # polling a condition, not waiting a time: the lock file names the holder
+for args, verb in [(["mc", campaign, "--cases", "6", "--strategies", "time", "--out", held], "mc"),
+                   (["mc", campaign, "--cases", "6", "--strategies", "time", "--out", held, "--resume"], "mc"),
+                   ([*sweep, "--out", held], "stress"),
+                   (["merge", *shards, "--out", held, "--cases", "6"], "merge")]:
+    r = run(args)
+    check(r.returncode == 2 and f"chutesim {verb}: {held} is in use by pid {first.pid}, chutesim mc" in r.stderr,
+          f"{verb} into a held folder is refused: exit {r.returncode}, {r.stderr.strip()[:160]}")
+first.kill()
+first.wait()
+second = subprocess.Popen([chutesim, "mc", campaign, "--cases", "100000", "--strategies", "time", "--threads", "1",
+                           "--out", held, "--resume"], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+while f"pid {second.pid}," not in holder_line() and second.poll() is None:
+    time.sleep(0.01)
+check(second.poll() is None and f"pid {second.pid}," in holder_line(),
+      "after kill -9 the folder is free again: a resume takes the lock")
+second.kill()
+second.wait()
 
 if failures:
     print(f"{len(failures)} check(s) failed")
