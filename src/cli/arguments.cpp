@@ -61,6 +61,16 @@ unsigned long long Arguments::unsignedValue(const std::string& name, unsigned lo
   return out;
 }
 
+long long Arguments::boundedValue(const std::string& name, long long fallback, long long lo, long long hi) const {
+  if (!value(name)) return fallback;
+  const unsigned long long v = unsignedValue(name, 0);
+  if (v < static_cast<unsigned long long>(lo) || v > static_cast<unsigned long long>(hi)) {
+    throw UsageError{"option --" + name + " must be " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
+                     std::to_string(v)};
+  }
+  return static_cast<long long>(v);
+}
+
 std::string optionsHelp(const std::vector<OptionDecl>& decls) {
   std::string out;
   for (const OptionDecl& d : decls) {

@@ -25,6 +25,8 @@ class Arguments {
   const std::vector<std::string>& positional() const { return m_positional; }
   // An unsigned integer option, or the fallback; UsageError if malformed.
   unsigned long long unsignedValue(const std::string& name, unsigned long long fallback) const;
+  // The same, within [lo, hi] (a value outside is a UsageError naming the range, never a wrapped one).
+  long long boundedValue(const std::string& name, long long fallback, long long lo, long long hi) const;
 
  private:
   std::map<std::string, std::string> m_options;

@@ -41,8 +41,7 @@ int benchCampaign(const Arguments& a) {
   const std::string path = *a.value("campaign");
   const ScenarioSpec scene = readScenario(path);
   mc::CampaignOptions o;
-  o.cases = static_cast<long>(a.unsignedValue("cases", 100));
-  if (o.cases < 1 || o.cases > 1000000) throw UsageError{"--cases must be 1 to 1,000,000"};
+  o.cases = static_cast<long>(a.boundedValue("cases", 100, 1, 1000000));
   const std::vector<int> threads = threadList(a.value("threads").value_or("1,2"));
   const BenchReport bare = benchmarkScene(buildModel(scene), 1);
   std::printf("chutesim bench --campaign %s: %ld cases x %zu strategies (%s)\n", path.c_str(), o.cases,
@@ -163,16 +162,17 @@ int verbBench(const Args& args) {
     return 0;
   }
   if (a.has("campaign")) return benchCampaign(a);
-  if (a.has("stress")) return benchStress(*a.value("stress"), static_cast<int>(a.unsignedValue("repeats", 3)));
+  const int repeats = static_cast<int>(a.boundedValue("repeats", 3, 1, 1000));
+  if (a.has("stress")) return benchStress(*a.value("stress"), repeats);
   if (a.has("render")) {
     return benchRender(a.positional().empty() ? "scenes/drogue_failure.xml" : a.positional()[0],
-                       static_cast<int>(a.unsignedValue("width", 1280)), static_cast<int>(a.unsignedValue("height", 720)),
-                       static_cast<int>(a.unsignedValue("msaa", 4)));
+                       static_cast<int>(a.boundedValue("width", 1280, 16, 8192)),
+                       static_cast<int>(a.boundedValue("height", 720, 16, 8192)), static_cast<int>(a.boundedValue("msaa", 4, 1, 16)));
   }
   if (a.positional().size() > 1) throw UsageError{"takes at most one SCENE"};
   const std::string path = a.positional().empty() ? "scenes/drogue_failure.xml" : a.positional()[0];
   const Model model = buildModel(readScenario(path));
-  const BenchReport r = benchmarkScene(model, static_cast<int>(a.unsignedValue("repeats", 3)));
+  const BenchReport r = benchmarkScene(model, repeats);
   char line[800];
   std::snprintf(line, sizeof line,
                 "chutesim bench: %s\n"

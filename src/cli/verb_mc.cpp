@@ -79,11 +79,10 @@ int verbMc(const Args& args) {
   }
   if (a.positional().size() != 1) throw UsageError{"needs exactly one SCENE"};
   mc::CampaignOptions o;
-  o.cases = static_cast<long>(a.unsignedValue("cases", 0));
-  if (o.cases < 1 || o.cases > 10000000) throw UsageError{"--cases must be 1 to 10,000,000"};
+  if (!a.has("cases")) throw UsageError{"needs --cases N"};
+  o.cases = static_cast<long>(a.boundedValue("cases", 0, 1, 10000000));
   if (const auto s = a.value("strategies")) o.strategies = strategyList(*s);
-  o.threads = static_cast<int>(a.unsignedValue("threads", std::max(1u, std::thread::hardware_concurrency())));
-  if (o.threads < 1 || o.threads > 256) throw UsageError{"--threads must be 1 to 256"};
+  o.threads = static_cast<int>(a.boundedValue("threads", std::clamp(std::thread::hardware_concurrency(), 1u, 256u), 1, 256));
   o.out_dir = a.value("out").value_or("out/mc");
   if (const auto s = a.value("shard")) shard(*s, &o.shard_index, &o.shard_count);
   o.resume = a.has("resume");
@@ -105,7 +104,7 @@ int verbMc(const Args& args) {
 
   // The worst rows (lowest min total AoA, the oracle aside), each flown again as the campaign flew it
   // and rendered with the chase camera.
-  const long worst = static_cast<long>(a.unsignedValue("render-worst", 0));
+  const long worst = static_cast<long>(a.boundedValue("render-worst", 0, 0, 1000));
   if (worst > 0) {
     std::vector<mc::CaseMin> rows;
     for (const mc::CaseMin& m : mc::completedMins((out / "cases.csv").string())) {

@@ -80,7 +80,7 @@ int verbMerge(const Args& args) {
       failure_rows.insert(failure_rows.end(), f.size() > 1 ? f.begin() + 1 : f.end(), f.end());
     }
   }
-  long expected = static_cast<long>(a.unsignedValue("cases", static_cast<unsigned long long>(manifest.cases)));
+  long expected = static_cast<long>(a.boundedValue("cases", manifest.cases, 1, 10000000));
   for (const auto& [key, row] : rows) expected = std::max(expected, key.first + 1);
   manifest.cases = expected;
   manifest.shard_index = 0;

@@ -85,8 +85,8 @@ int verbPlot(const Args& args) {
   const fs::path dir = a.positional()[0];
   const mc::CampaignManifest manifest = mc::readManifest((dir / "campaign.json").string());
   const std::string cases_csv = (dir / "cases.csv").string();
-  const long index = a.has("case") ? static_cast<long>(a.unsignedValue("case", 0)) : chooseCase(cases_csv, manifest.strategies);
-  if (index >= manifest.cases) throw UsageError{"--case " + std::to_string(index) + ": the campaign has " + std::to_string(manifest.cases) + " cases"};
+  const long index = a.has("case") ? static_cast<long>(a.boundedValue("case", 0, 0, std::max(manifest.cases - 1, 0L)))
+                                    : chooseCase(cases_csv, manifest.strategies);
 
   // The chosen case, flown as the campaign flew it, by every strategy but the oracle.
   const ScenarioSpec nominal = readScenario(manifest.scene);

@@ -90,6 +90,11 @@ int verbPredict(const Args& args) {
   if (!(qbar >= 0) || !(vinf > 0) || !(window >= 0)) throw UsageError{"--qbar >= 0, --vinf > 0 and --window >= 0"};
   std::vector<sdr::PredictedPoint> curve;
   const sdr::Prediction p = sdr::predict(params, start, qbar, vinf, window, a.has("curve") ? &collect : nullptr, &curve);
+  // JSON has no NaN: a prediction that is not finite (inputs far outside any flight) is refused.
+  if (!std::isfinite(p.t_go_s) || !std::isfinite(p.energy_now_J) || !std::isfinite(p.energy_min_J)) {
+    throw std::runtime_error("the prediction is not finite from these inputs (energy_now_J " + formatNumber(p.energy_now_J) +
+                             "): rates, --qbar or --vinf far outside any flight");
+  }
   std::cout << "{\"t_go_s\": " << formatNumber(p.t_go_s) << ", \"energy_now_J\": " << formatNumber(p.energy_now_J)
             << ", \"energy_min_J\": " << formatNumber(p.energy_min_J) << ", \"steps\": " << p.steps
             << ", \"hit_limit\": " << (p.hit_limit ? "true" : "false") << "}\n";

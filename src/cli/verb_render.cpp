@@ -18,11 +18,7 @@ namespace {
 
 
 int dimension(const Arguments& a, const std::string& name, int fallback, int lo, int hi) {
-  const unsigned long long v = a.unsignedValue(name, static_cast<unsigned long long>(fallback));
-  if (v < static_cast<unsigned long long>(lo) || v > static_cast<unsigned long long>(hi)) {
-    throw UsageError{"--" + name + " must be " + std::to_string(lo) + " to " + std::to_string(hi)};
-  }
-  return static_cast<int>(v);
+  return static_cast<int>(a.boundedValue(name, fallback, lo, hi));
 }
 
 double seconds(const Arguments& a, const std::string& name) {
@@ -109,7 +105,7 @@ int verbRender(const Args& args) {
     std::uint64_t seed = a.unsignedValue("seed", 1);
     std::string title = scene.title;
     if (a.has("case")) {
-      const unsigned long long index = a.unsignedValue("case", 0);
+      const auto index = static_cast<unsigned long long>(a.boundedValue("case", 0, 0, 9999999));
       scene = mc::disperse(scene, seed, index, nullptr);
       seed = mc::caseSeed(seed, index);
       title += ", case " + std::to_string(index);

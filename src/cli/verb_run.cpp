@@ -50,7 +50,7 @@ int verbRun(const Args& args) {
   // One case of a campaign: the dispersed scene and the case's seed, as the campaign derives them
   // (mc/campaign.cpp), so that its time history can be studied, plotted or rendered.
   if (a.has("case")) {
-    const unsigned long long index = a.unsignedValue("case", 0);
+    const auto index = static_cast<unsigned long long>(a.boundedValue("case", 0, 0, 9999999));  // mc's --cases at most
     std::vector<mc::DrawnValue> drawn;
     scene = mc::disperse(scene, options.seed, index, &drawn);
     options.seed = mc::caseSeed(options.seed, index);

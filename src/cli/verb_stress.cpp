@@ -63,11 +63,9 @@ int verbStress(const Args& args) {
     throw UsageError{e.what()};
   }
   if (o.grid.empty()) throw UsageError{"needs at least one --grid NAME=lo:hi:step"};
-  o.cases_per_point = static_cast<long>(a.unsignedValue("cases", 1));
-  if (o.cases_per_point < 1 || o.cases_per_point > 100000) throw UsageError{"--cases must be 1 to 100,000"};
+  o.cases_per_point = static_cast<long>(a.boundedValue("cases", 1, 1, 100000));
   o.seed = a.unsignedValue("seed", 1);
-  o.threads = static_cast<int>(a.unsignedValue("threads", std::max(1u, std::thread::hardware_concurrency())));
-  if (o.threads < 1 || o.threads > 256) throw UsageError{"--threads must be 1 to 256"};
+  o.threads = static_cast<int>(a.boundedValue("threads", std::clamp(std::thread::hardware_concurrency(), 1u, 256u), 1, 256));
   o.out_dir = a.value("out").value_or("out/stress");
   o.resume = a.has("resume");
   const ScenarioSpec scene = readScenario(a.positional()[0]);

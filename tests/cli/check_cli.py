@@ -142,6 +142,24 @@ check(bc.returncode == 0 and "1 thread" in bc.stdout and "speed-up 1 -> 2 thread
 check(run("bench", "--campaign", "scenes/campaigns/drogue_failure.xml", "--threads", "0").returncode == 2,
       "bench --campaign with a bad thread list exits 2")
 
+# Integer options are range-checked, never wrapped (issue 13: --threads 4294967297 ran one thread,
+# plot --case 2^64-1 flew case -1); a prediction that is not finite is refused, not printed as nan.
+for args, expect in [(("mc", "scenes/campaigns/drogue_failure.xml", "--cases", "2", "--threads", "4294967297"),
+                      "option --threads must be 1 to 256, got 4294967297"),
+                     (("mc", "scenes/campaigns/drogue_failure.xml", "--cases", "18446744073709551617"),
+                      "option --cases wants a whole number"),
+                     (("stress", "scenes/stress/cdt2_like.xml", "--grid", "alpha_deg=150", "--threads", "4294967297"),
+                      "option --threads must be 1 to 256"),
+                     (("run", "scenes/nominal.xml", "--case", "18446744073709551615"), "option --case must be 0 to 9999999"),
+                     (("render", "scenes/nominal.xml", "--out", os.path.join(work, "never.mp4"), "--case", "4294967296"),
+                      "option --case must be 0 to 9999999")]:
+    r = run(*args)
+    check(r.returncode == 2 and expect in r.stderr, f"{' '.join(args[:1] + args[-2:])} is refused: {r.stderr.strip()[:120]}")
+p = run("predict", "scenes/nominal.xml", "--alpha", "150", "--beta", "0", "--rates", "1e300,0,0", "--qbar", "2000",
+        "--vinf", "70", "--window", "3")
+check(p.returncode == 1 and "nan" not in p.stdout and "not finite" in p.stderr,
+      f"predict with overflowing rates is refused, no nan printed: exit {p.returncode}, {p.stdout.strip()[:80]}")
+
 for verb in ("run", "info", "validate", "bench", "predict", "mc", "merge", "plot"):
     h = run(verb, "--help")
     check(h.returncode == 0 and "usage: chutesim " + verb in h.stdout, f"{verb} --help")
