@@ -34,7 +34,7 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$jobs"
 
 if [ "$mode" = run ]; then
-  ./build/chutesim run scenes/drogue_failure.xml --out out/drogue_failure
+  ./build/chutesim run scenes/drogue_failure.xml --out out/drogue_failure --force  # the demo folder is the tool's own
 else
   ctest --test-dir build --output-on-failure -j "$jobs"
   # The same suite with AddressSanitizer and UndefinedBehaviorSanitizer; any report aborts the test.

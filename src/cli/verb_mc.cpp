@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "cli/arguments.h"
+#include "cli/output_folder.h"
 #include "cli/render_job.h"
 #include "cli/progress_bar.h"
 #include "cli/verbs.h"
@@ -58,6 +59,7 @@ int verbMc(const Args& args) {
       {"threads", true, "worker threads (default: the cores of the machine)"},
       {"out", true, "campaign folder (default out/mc): cases.csv, failures.csv, summary.json"},
       {"shard", true, "K/N: fly only the cases with index mod N == K (0-based), for clusters"},
+      {"force", false, "clear the tool's earlier files in the output folder first (else such a folder is refused)"},
       {"resume", false, "keep the finished rows of an interrupted run in --out and fly the rest"},
       {"seed", true, "campaign seed (default 1): case k's dispersions are drawn from (seed, k, path)"},
       {"render-worst", true, "K: then render the K rows of lowest min total AoA to DIR/render/case_N_<strategy>.mp4"},
@@ -66,7 +68,7 @@ int verbMc(const Args& args) {
   const Arguments a(args, decls);
   if (a.has("help")) {
     std::cout << "usage: chutesim mc SCENE --cases N [--strategies LIST] [--threads T] [--out DIR] [--shard K/N]\n"
-                 "                   [--resume] [--seed S] [--render-worst K]\n\n"
+                 "                   [--resume | --force] [--seed S] [--render-worst K]\n\n"
                  "Flies N dispersed cases of SCENE (its <dispersion> elements), each by every strategy on the\n"
                  "same dispersed case. Rows are appended to DIR/cases.csv as they finish; failed cases go to\n"
                  "DIR/failures.csv and the campaign goes on; DIR/summary.json and the printed table give, per\n"
@@ -88,7 +90,9 @@ int verbMc(const Args& args) {
   o.resume = a.has("resume");
   o.seed = a.unsignedValue("seed", 1);
   const ScenarioSpec scene = readScenario(a.positional()[0]);
+  if (o.resume && a.has("force")) throw UsageError{"--resume continues a folder, --force clears it: not both"};
   const FolderLock lock(o.out_dir, "chutesim mc");
+  claimOutputFolder(o.out_dir, "chutesim mc", {o.resume, a.has("force")});
 
   ProgressBar bar("mc");
   const mc::CampaignReport report = mc::runCampaign(scene, o, [&bar](long done, long total) {

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "cli/arguments.h"
+#include "cli/output_folder.h"
 #include "cli/verbs.h"
 #include "core/folder_lock.h"
 #include "core/output_file.h"
@@ -33,12 +34,13 @@ std::vector<std::string> lines(const std::string& path) {
 int verbMerge(const Args& args) {
   const std::vector<OptionDecl> decls = {
       {"out", true, "folder of the merged campaign"},
+      {"force", false, "clear the tool's earlier files in the output folder first (else such a folder is refused)"},
       {"cases", true, "cases the campaign should have (default: its campaign.json's)"},
       {"help", false, "this text"},
   };
   const Arguments a(args, decls);
   if (a.has("help")) {
-    std::cout << "usage: chutesim merge DIR... --out DIR [--cases N]\n\n"
+    std::cout << "usage: chutesim merge DIR... --out DIR [--cases N] [--force]\n\n"
                  "Merges the cases.csv and failures.csv of campaign shards into one folder, sorted by case and\n"
                  "strategy, and writes its summary.json. The shards must be of one campaign (their campaign.json\n"
                  "agree but for the shard). Every (case, strategy) must be present exactly once: duplicates are\n"
@@ -92,6 +94,7 @@ int verbMerge(const Args& args) {
     }
   }
   const FolderLock lock(*out_dir, "chutesim merge");
+  claimOutputFolder(*out_dir, "chutesim merge", {false, a.has("force")});
   mc::writeManifest(manifest, (fs::path(*out_dir) / "campaign.json").string());
   {
     std::string text = header + "\n";

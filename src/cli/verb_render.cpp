@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/arguments.h"
+#include "cli/output_folder.h"
 #include "cli/render_job.h"
 #include "cli/run_overrides.h"
 #include "cli/verbs.h"
@@ -53,6 +54,7 @@ int verbRender(const Args& args) {
       {"from", true, "render a recorded run folder (chutesim run --snapshots) instead of flying SCENE"},
       {"out", true, "the video, H.264 MP4 (required unless --frames)"},
       {"frames", true, "also write every frame as a PNG into this folder"},
+      {"force", false, "clear the tool's earlier files in the output folder first (else such a folder is refused)"},
       {"width", true, "frame width in pixels, even (default 1280)"},
       {"height", true, "frame height in pixels, even (default 720)"},
       {"fps", true, "frames per second (default 30)"},
@@ -66,7 +68,7 @@ int verbRender(const Args& args) {
   if (a.has("help")) {
     std::cout << "usage: chutesim render SCENE [--case N] [--seed S] [--strategy S] --out FILE.mp4\n"
                  "                       [--width W --height H --fps F] [--frames DIR] [--camera chase|side|wide]\n"
-                 "                       [--start S] [--end S] [--msaa N]\n"
+                 "                       [--start S] [--end S] [--msaa N] [--force]\n"
                  "       chutesim render --compare SCENE --case N --strategies A,B --out FILE.mp4 ...\n"
                  "       chutesim render --from RUN_DIR --out FILE.mp4 ...\n\n"
                  "Renders a case offscreen (OSMesa, no GPU) and encodes it with ffmpeg: the capsule, canopies\n"
@@ -81,6 +83,7 @@ int verbRender(const Args& args) {
   job.out = a.value("out").value_or("");
   job.frames_dir = a.value("frames").value_or("");
   if (job.out.empty() && job.frames_dir.empty()) throw UsageError{"needs --out FILE.mp4 (or --frames DIR)"};
+  if (!job.frames_dir.empty()) claimOutputFolder(job.frames_dir, "chutesim render", {false, a.has("force")});
   job.width = dimension(a, "width", 1280, 16, 7680);
   job.height = dimension(a, "height", 720, 16, 4320);
   if (job.width % 2 || job.height % 2) throw UsageError{"--width and --height must be even (H.264 4:2:0)"};

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/arguments.h"
+#include "cli/output_folder.h"
 #include "cli/progress_bar.h"
 #include "cli/run_overrides.h"
 #include "core/number_format.h"
@@ -24,6 +25,7 @@ namespace chutesim::cli {
 int verbRun(const Args& args) {
   const std::vector<OptionDecl> decls = {
       {"out", true, "output folder (default out/run): timeseries.csv, events.csv, summary.json"},
+      {"force", false, "clear the tool's earlier files in the output folder first (else such a folder is refused)"},
       {"seed", true, "seed of the case's random streams (turbulence), default 1; with --case, the campaign's seed"},
       {"case", true, "fly case N of the campaign SCENE exactly as `chutesim mc` flies it: its dispersions drawn"},
       {"strategy", true, "release strategy: time, baseline, modified, predictor, oracle (default: the scene's)"},
@@ -36,7 +38,7 @@ int verbRun(const Args& args) {
   const Arguments a(args, decls);
   if (a.has("help")) {
     std::cout << "usage: chutesim run SCENE [--out DIR] [--seed N] [--case N] [--strategy S] [--rate HZ]\n"
-                 "                    [--latency S] [--nav perfect|wind-unaware] [--snapshots]\n\n"
+                 "                    [--latency S] [--nav perfect|wind-unaware] [--snapshots] [--force]\n\n"
                  "Flies one case of SCENE from drogue deployment to 20 s (or the scene's run_after_release)\n"
                  "after the drogue release, or with <sequence end=\"splashdown\"> on to the surface (landing\n"
                  "time, speeds and point), prints a summary table and writes the run's files.\n\n"
@@ -60,6 +62,7 @@ int verbRun(const Args& args) {
   applyRunOverrides(a, scene);
   const Model model = buildModel(scene);
   const std::filesystem::path out = a.value("out").value_or("out/run");
+  claimOutputFolder(out.string(), "chutesim run", {false, a.has("force")});
   std::filesystem::create_directories(out);
 
   // The oracle tries the window on its grid, then the best release is flown again and recorded.

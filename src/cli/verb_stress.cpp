@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "cli/arguments.h"
+#include "cli/output_folder.h"
 #include "cli/child_process.h"
 #include "cli/progress_bar.h"
 #include "cli/verbs.h"
@@ -39,6 +40,7 @@ int verbStress(const Args& args) {
       {"seed", true, "sweep seed (default 1)"},
       {"threads", true, "worker threads (default: the cores of the machine)"},
       {"out", true, "sweep folder (default out/stress)"},
+      {"force", false, "clear the tool's earlier files in the output folder first (else such a folder is refused)"},
       {"resume", false, "keep the finished runs of an interrupted sweep in --out and fly the rest"},
       {"no-plots", false, "write the CSV files only (no Python)"},
       {"help", false, "this text"},
@@ -46,7 +48,7 @@ int verbStress(const Args& args) {
   const Arguments a(args, decls);
   if (a.has("help")) {
     std::cout << "usage: chutesim stress SCENE --grid NAME=lo:hi:step [--grid ...] [--event E] [--cases N]\n"
-                 "                       [--seed S] [--threads T] [--out DIR] [--resume] [--no-plots]\n\n"
+                 "                       [--seed S] [--threads T] [--out DIR] [--resume | --force] [--no-plots]\n\n"
                  "Sweeps the capsule's attitude and rates, imposed at EVENT, over a grid, with the scene's riser\n"
                  "lines (<riser><line/></riser>) touching the capsule. Each grid point flies N cases dispersed as\n"
                  "in a campaign. DIR gets stress.json, runs.csv (one row per point and case), contacts.csv (one\n"
@@ -70,7 +72,9 @@ int verbStress(const Args& args) {
   o.resume = a.has("resume");
   const ScenarioSpec scene = readScenario(a.positional()[0]);
   o.event = a.value("event").value_or(scene.impose ? scene.impose->event : "release");
+  if (o.resume && a.has("force")) throw UsageError{"--resume continues a folder, --force clears it: not both"};
   const FolderLock lock(o.out_dir, "chutesim stress");  // through the plots, which write there too
+  claimOutputFolder(o.out_dir, "chutesim stress", {o.resume, a.has("force")});
 
   ProgressBar bar("stress");
   const auto start = std::chrono::steady_clock::now();

@@ -6,11 +6,15 @@ Every program is started with an argument vector (never a shell string).
 """
 import csv
 import json
+import shutil
 import os
 import subprocess
 import sys
 
 chutesim, source, work = sys.argv[1], sys.argv[2], sys.argv[3]
+# The work folder is this test's own: cleared first, since output folders are never reused silently.
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
 failures = []
 
 
@@ -99,7 +103,6 @@ missing = run("run", os.path.join(work, "no such scene.xml"))
 check(missing.returncode == 2, "a missing scene exits 2")
 check(run("run", "scenes/drogue_failure.xml", "--bogus").returncode == 2, "an unknown option exits 2")
 # A NaN injected in an aero-table entry stops the run before it starts, naming the table and line.
-import shutil
 tables = os.path.join(work, "nan tables")
 os.makedirs(tables, exist_ok=True)
 for name in ("static_alpha.csv", "static_beta.csv", "damping.csv"):

@@ -13,6 +13,9 @@ import subprocess
 import sys
 
 chutesim, source, work = sys.argv[1], sys.argv[2], sys.argv[3]
+# The work folder is this test's own: cleared first, since output folders are never reused silently.
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
 scene = os.path.join(source, "scenes", "drogue_failure.xml")
 campaign = os.path.join(source, "scenes", "campaigns", "drogue_failure.xml")
 failures = []

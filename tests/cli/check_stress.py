@@ -14,6 +14,9 @@ import subprocess
 import sys
 
 chutesim, source, work = sys.argv[1], os.path.abspath(sys.argv[2]), sys.argv[3]
+# The work folder is this test's own: cleared first, since output folders are never reused silently.
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
 failures = []
 
 

@@ -18,6 +18,9 @@ import sys
 import time
 
 chutesim, source, work, shim = sys.argv[1], os.path.abspath(sys.argv[2]), sys.argv[3], sys.argv[4]
+# The work folder is this test's own: cleared first, since output folders are never reused silently.
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
 failures = []
 
 
@@ -199,6 +202,33 @@ check(second.poll() is None and f"pid {second.pid}," in holder_line(),
       "after kill -9 the folder is free again: a resume takes the lock")
 second.kill()
 second.wait()
+
+# --- outputs never replace other outputs silently: a folder holding outputs is refused, naming
+# them; --force clears the tool's files (stale reports, plots, case folders too) and keeps the rest.
+r = run(["run", nominal, "--out", ok_dir])
+check(r.returncode == 2 and f"chutesim run: {ok_dir} already holds outputs (events.csv, summary.json, timeseries.csv)" in r.stderr,
+      f"run into a run's folder is refused: {r.stderr.strip()[:160]}")
+done_mc = reference_dir
+for stale in ("plots", "case_3"):
+    os.makedirs(os.path.join(done_mc, stale), exist_ok=True)
+    with open(os.path.join(done_mc, stale, "old.png"), "w") as f:
+        f.write("stale")
+with open(os.path.join(done_mc, "report.md"), "w") as f:
+    f.write("stale report")
+with open(os.path.join(done_mc, "my_notes.txt"), "w") as f:
+    f.write("the analyst's own file")
+r = run([*mc_args, "--out", done_mc])
+check(r.returncode == 2 and "already holds outputs" in r.stderr and "--resume to continue" in r.stderr,
+      f"mc into a finished campaign is refused: {r.stderr.strip()[:160]}")
+r = run([*mc_args, "--out", done_mc, "--force"])
+left = sorted(os.listdir(done_mc))
+check(r.returncode == 0 and "report.md" not in left and "plots" not in left and "case_3" not in left
+      and "my_notes.txt" in left and rows(done_mc) == reference,
+      f"mc --force clears the stale report, plots and case folders, keeps other files: {left}")
+r = run([*sweep, "--out", sweep_ok])
+check(r.returncode == 2 and "already holds outputs" in r.stderr, f"stress into a sweep's folder is refused: {r.stderr.strip()[:120]}")
+r = run(["merge", *shards, "--out", shards[0], "--cases", "6"])
+check(r.returncode == 2 and "already holds outputs" in r.stderr, f"merge into a shard's folder is refused: {r.stderr.strip()[:120]}")
 
 if failures:
     print(f"{len(failures)} check(s) failed")
