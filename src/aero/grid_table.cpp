@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "core/quoted_input.h"
 #include "core/input_error.h"
 #include "core/input_file.h"
 #include "core/number_format.h"
@@ -58,13 +59,8 @@ bool parseNumber(std::string_view field, double* out, bool* finite) {
   throw InputError(SourceLoc{file, line, element}, message);
 }
 
-// 's' for messages. Appended piecewise: GCC 12 gives a false -Wrestrict on "'" + std::string(s).
-std::string quoted(std::string_view s) {
-  std::string out(1, '\'');
-  out.append(s);
-  out += '\'';
-  return out;
-}
+// 's' for messages, bounded (core/quoted_input.h): a header may be any file's first line.
+std::string quoted(std::string_view s) { return quotedInput(s); }
 
 }  // namespace
 

@@ -1,5 +1,7 @@
 #include "cli/arguments.h"
 
+#include "core/quoted_input.h"
+
 #include <charconv>
 
 namespace chutesim::cli {
@@ -56,7 +58,7 @@ unsigned long long Arguments::unsignedValue(const std::string& name, unsigned lo
   unsigned long long out = 0;
   const auto res = std::from_chars(v->data(), v->data() + v->size(), out);
   if (res.ec != std::errc() || res.ptr != v->data() + v->size() || v->empty()) {
-    throw UsageError{"option --" + name + " wants a whole number, got '" + *v + "'"};
+    throw UsageError{"option --" + name + " wants a whole number, got " + quotedInput(*v)};
   }
   return out;
 }

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "core/quoted_input.h"
 #include "core/number_format.h"
 
 namespace chutesim::cli {
@@ -13,7 +14,7 @@ double number(const Arguments& args, const std::string& name) {
   double out = 0;
   const auto res = std::from_chars(v.data(), v.data() + v.size(), out);
   if (res.ec != std::errc() || res.ptr != v.data() + v.size() || !std::isfinite(out)) {
-    throw UsageError{"option --" + name + " wants a number, got '" + v + "'"};
+    throw UsageError{"option --" + name + " wants a number, got " + quotedInput(v)};
   }
   return out;
 }

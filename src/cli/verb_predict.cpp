@@ -8,6 +8,7 @@
 
 #include "cli/arguments.h"
 #include "cli/verbs.h"
+#include "core/quoted_input.h"
 #include "core/output_file.h"
 #include "core/number_format.h"
 #include "scene/scenario_reader.h"
@@ -22,7 +23,7 @@ double parseNumber(const std::string& text, const std::string& option) {
   double out = 0;
   const auto res = std::from_chars(text.data(), text.data() + text.size(), out);
   if (res.ec != std::errc() || res.ptr != text.data() + text.size() || !std::isfinite(out)) {
-    throw UsageError{"option --" + option + " wants a number, got '" + text + "'"};
+    throw UsageError{"option --" + option + " wants a number, got " + quotedInput(text)};
   }
   return out;
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/quoted_input.h"
 #include "core/input_error.h"
 #include "scene/quantity.h"
 
@@ -61,8 +62,8 @@ void checkAttributeValue(const AttributeRule& rule, const XmlAttribute& attribut
       for (auto c : rule.choices) {
         if (attribute.value == c) return;
       }
-      throw InputError(attribute.loc, "attribute '" + name + "' = '" + attribute.value +
-                                          "' is not allowed (allowed: " + joinChoices(rule) + ")");
+      throw InputError(attribute.loc, "attribute '" + name + "' = " + quotedInput(attribute.value) +
+                                          " is not allowed (allowed: " + joinChoices(rule) + ")");
     }
     case ValueKind::kPath:
       if (attribute.value.empty()) throw InputError(attribute.loc, "attribute '" + name + "' is an empty path");

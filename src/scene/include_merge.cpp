@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/quoted_input.h"
 #include "core/input_error.h"
 #include "scene/attribute_value.h"
 #include "scene/grammar.h"
@@ -54,13 +55,13 @@ void checkDuplicates(const XmlNode& node) {
         const std::string first = " (first at line " + std::to_string(it->second->loc.line) + ")";
         if (isNamedCount(c->count)) {
           const XmlAttribute* name = child.find("name");
-          throw InputError(child.loc, "<" + child.tag + "> name '" + (name != nullptr ? name->value : "") +
-                                          "' is not unique" + first + "; names must be unique within a file");
+          throw InputError(child.loc, "<" + child.tag + "> name " + quotedInput(name != nullptr ? name->value : "") +
+                                          " is not unique" + first + "; names must be unique within a file");
         }
         if (c->count == ChildCount::kByPath) {
           const XmlAttribute* p = child.find("path");
-          throw InputError(child.loc, "<" + child.tag + "> path '" + (p != nullptr ? p->value : "") +
-                                          "' is already dispersed" + first + "; combine them into one <dispersion>");
+          throw InputError(child.loc, "<" + child.tag + "> path " + quotedInput(p != nullptr ? p->value : "") +
+                                          " is already dispersed" + first + "; combine them into one <dispersion>");
         }
         throw InputError(child.loc, "duplicate <" + child.tag + ">" + first + "; at most one is allowed in <" +
                                         node.tag + ">");
@@ -90,9 +91,9 @@ void applyElementUnits(XmlNode& node) {
     }
     if (info && info->dimension == a.dimension) fits_some = true;
   }
-  if (!info) throw InputError(unit.loc, "unknown unit '" + unit.value + "' (units here: " + wanted + ")");
+  if (!info) throw InputError(unit.loc, "unknown unit " + quotedInput(unit.value) + " (units here: " + wanted + ")");
   if (!fits_some) {
-    throw InputError(unit.loc, "unit '" + unit.value + "' is of " + std::string(dimensionName(info->dimension)) +
+    throw InputError(unit.loc, "unit " + quotedInput(unit.value) + " is of " + std::string(dimensionName(info->dimension)) +
                                    ", which fits no attribute of <" + node.tag + "> (" + wanted + ")");
   }
   for (auto& a : node.attributes) {
@@ -100,7 +101,7 @@ void applyElementUnits(XmlNode& node) {
     if (r == nullptr || r->kind != ValueKind::kQuantity || r->dimension == Dimension::kNone) continue;
     if (!splitQuantity(a.value, a.name, a.loc).unit.empty()) continue;
     if (r->dimension != info->dimension) {
-      throw InputError(unit.loc, "unit '" + unit.value + "' is of " + std::string(dimensionName(info->dimension)) +
+      throw InputError(unit.loc, "unit " + quotedInput(unit.value) + " is of " + std::string(dimensionName(info->dimension)) +
                                      " but attribute '" + a.name + "' is a " + std::string(dimensionName(r->dimension)) +
                                      " (" + unitsOf(r->dimension) + "); give that attribute its own unit");
     }
@@ -173,7 +174,7 @@ class IncludeResolver {
     const std::string path = resolveScenePath(inc.loc.file, file_attr->value);
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) {
-      throw InputError(inc.loc, "included file '" + path + "' does not exist or is not a regular file");
+      throw InputError(inc.loc, "included file " + quotedInput(path, kQuotedPathChars) + " does not exist or is not a regular file");
     }
     const std::string canon = canonical(path);
     for (std::size_t i = 0; i < m_chain.size(); ++i) {

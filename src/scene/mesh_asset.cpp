@@ -7,6 +7,7 @@
 #include <assimp/Importer.hpp>
 #include <cmath>
 
+#include "core/quoted_input.h"
 #include "core/input_error.h"
 
 namespace chutesim {
@@ -27,7 +28,7 @@ void appendMesh(const aiMesh& mesh, MeshZone& zone, const std::string& path, con
     const aiVector3D& v = mesh.mVertices[i];
     const Vec3 p(v.x, v.y, v.z);
     if (!p.allFinite()) {
-      throw InputError(where, "cannot load mesh '" + path + "': zone '" + zone.name + "' has a non-finite vertex");
+      throw InputError(where, "cannot load mesh " + quotedInput(path, kQuotedPathChars) + ": zone '" + zone.name + "' has a non-finite vertex");
     }
     zone.vertices.push_back(p);
   }
@@ -49,7 +50,7 @@ MeshAsset loadMesh(const std::string& path, const SourceLoc& where) {
   const aiScene* scene =
       importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
   if (scene == nullptr) {
-    throw InputError(where, "cannot load mesh '" + path + "': " + importer.GetErrorString());
+    throw InputError(where, "cannot load mesh " + quotedInput(path, kQuotedPathChars) + ": " + importer.GetErrorString());
   }
   MeshAsset asset;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
@@ -59,7 +60,7 @@ MeshAsset loadMesh(const std::string& path, const SourceLoc& where) {
     appendMesh(mesh, zoneNamed(asset, name), path, where);
   }
   std::erase_if(asset.zones, [](const MeshZone& z) { return z.triangles.empty(); });
-  if (asset.zones.empty()) throw InputError(where, "cannot load mesh '" + path + "': it has no triangles");
+  if (asset.zones.empty()) throw InputError(where, "cannot load mesh " + quotedInput(path, kQuotedPathChars) + ": it has no triangles");
   return asset;
 }
 

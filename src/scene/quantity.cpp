@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "core/quoted_input.h"
 #include "core/input_error.h"
 
 namespace chutesim {
@@ -16,7 +17,7 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-std::string quoted(std::string_view s) { return std::string("'").append(s).append("'"); }
+std::string quoted(std::string_view s) { return quotedInput(s); }
 
 }  // namespace
 
@@ -62,10 +63,10 @@ Quantity parseQuantity(const std::string& text, Dimension d, std::string_view de
   const auto info = lookupUnit(unit);
   const std::string expected = std::string(dimensionName(d)) + " (units: " + unitsOf(d) + ")";
   if (!info) {
-    throw InputError(loc, "attribute '" + attribute + "': unknown unit '" + unit + "' for " + expected);
+    throw InputError(loc, "attribute '" + attribute + "': unknown unit " + quotedInput(unit) + " for " + expected);
   }
   if (info->dimension != d) {
-    throw InputError(loc, "attribute '" + attribute + "': unit '" + unit + "' is of " +
+    throw InputError(loc, "attribute '" + attribute + "': unit " + quotedInput(unit) + " is of " +
                               std::string(dimensionName(info->dimension)) + ", not " + expected);
   }
   return Quantity{nu.number * info->toSi, unit, info->toSi};

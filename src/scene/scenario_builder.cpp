@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 
+#include "core/quoted_input.h"
 #include "core/input_error.h"
 #include "core/number_format.h"
 #include "scene/attribute_value.h"
@@ -270,8 +271,8 @@ const DispersionPathRule& checkDispersionPath(const ElementReader& d, const Scen
   const std::string path = d.text("path");
   const auto match = matchDispersionPath(path);
   if (!match) {
-    throw InputError(d.where("path"), "unknown dispersion path '" + path +
-                                          "' (valid paths include vehicle.mass, vehicle.inertia.yy, initial.rates.q, "
+    throw InputError(d.where("path"), "unknown dispersion path " + quotedInput(path) +
+                                          " (valid paths include vehicle.mass, vehicle.inertia.yy, initial.rates.q, "
                                           "parachute.<name>.stage.<k>.drag_area, wind.speed_scale; scenes/README.md "
                                           "lists them all)");
   }
@@ -283,11 +284,11 @@ const DispersionPathRule& checkDispersionPath(const ElementReader& d, const Scen
       names += (names.empty() ? "" : ", ") + p.name;
     }
     if (chute == nullptr) {
-      throw InputError(d.where("path"), "dispersion path '" + path + "': no parachute named '" + match->parachute +
+      throw InputError(d.where("path"), "dispersion path " + quotedInput(path) + ": no parachute named '" + match->parachute +
                                             "' (parachutes: " + names + ")");
     }
     if (match->stage > chute->stages.size()) {
-      throw InputError(d.where("path"), "dispersion path '" + path + "': parachute '" + chute->name + "' has " +
+      throw InputError(d.where("path"), "dispersion path " + quotedInput(path) + ": parachute '" + chute->name + "' has " +
                                             std::to_string(chute->stages.size()) + " stage(s); k is 1-based");
     }
   }
@@ -324,9 +325,9 @@ DispersionSpec readDispersion(const ElementReader& d, const ScenarioSpec& spec) 
     unit = d.text("unit");
     const auto info = lookupUnit(unit);
     const std::string takes = "path '" + out.path + "' in " + mode + " mode takes a " + dim_text;
-    if (!info) throw InputError(d.where("unit"), "unknown unit '" + unit + "'; " + takes);
+    if (!info) throw InputError(d.where("unit"), "unknown unit " + quotedInput(unit) + "; " + takes);
     if (info->dimension != dim) {
-      throw InputError(d.where("unit"), "unit '" + unit + "' is of " + std::string(dimensionName(info->dimension)) +
+      throw InputError(d.where("unit"), "unit " + quotedInput(unit) + " is of " + std::string(dimensionName(info->dimension)) +
                                             ", but " + takes);
     }
   }

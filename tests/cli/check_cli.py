@@ -145,6 +145,31 @@ check(bc.returncode == 0 and "1 thread" in bc.stdout and "speed-up 1 -> 2 thread
 check(run("bench", "--campaign", "scenes/campaigns/drogue_failure.xml", "--threads", "0").returncode == 2,
       "bench --campaign with a bad thread list exits 2")
 
+# A message quotes at most about 60 characters of the offending input (issue 13: one error line
+# repeated a 7 MB attribute value; a table path naming another file printed its first line).
+huge = os.path.join(work, "huge_value.xml")
+with open(huge, "w") as f:
+    f.write('<?xml version="1.0"?>\n<scene title="t">\n  <include file="' + os.path.join(source, "scenes", "drogue_failure.xml")
+            + '"/>\n  <release strategy="' + "x" * (7 * 1024 * 1024) + '"/>\n</scene>\n')
+h = run("validate", huge)
+lines = [line for line in h.stderr.splitlines() if line.strip()]
+check(h.returncode == 2 and len(lines) == 1 and len(lines[0]) < 400 and "7340032 bytes" in lines[0],
+      f"a 7 MB attribute value is quoted bounded: {len(lines[0]) if lines else 0} chars: {lines[0][:160] if lines else ''}")
+not_table = os.path.join(work, "not_a_table")
+os.makedirs(not_table, exist_ok=True)
+for name in ("static_alpha.csv", "static_beta.csv", "damping.csv"):
+    with open(os.path.join(not_table, name), "w") as f:
+        f.write("root:" + "x" * 5000 + ",secret\n1,2\n")
+nt = os.path.join(work, "not_table.xml")
+with open(nt, "w") as f:
+    f.write('<scene>\n  <include file="%s"/>\n  <vehicle><aero static_alpha="%s" static_beta="%s" damping="%s"/></vehicle>\n</scene>\n'
+            % (os.path.join(source, "scenes", "drogue_failure.xml"), *(os.path.join(not_table, n)
+               for n in ("static_alpha.csv", "static_beta.csv", "damping.csv"))))
+t = run("validate", nt)
+lines = [line for line in t.stderr.splitlines() if line.strip()]
+check(t.returncode == 2 and len(lines) == 1 and len(lines[0]) < 600,
+      f"a table that is another file is reported bounded: {len(lines[0]) if lines else 0} chars: {lines[0][:160] if lines else ''}")
+
 # Integer options are range-checked, never wrapped (issue 13: --threads 4294967297 ran one thread,
 # plot --case 2^64-1 flew case -1); a prediction that is not finite is refused, not printed as nan.
 for args, expect in [(("mc", "scenes/campaigns/drogue_failure.xml", "--cases", "2", "--threads", "4294967297"),
