@@ -58,8 +58,20 @@ def campaign_rows(folder):
         r = dict(zip(header, row))
         if r["outcome"] != "completed":
             continue
-        by_strategy.setdefault(r["strategy"], []).append(r)
+        by_strategy.setdefault(known_strategy(r["strategy"], "cases.csv"), []).append(r)
     return by_strategy, inputs
+
+
+# The strategy names chutesim flies (src/sdr/strategy_names.h). A name read from a campaign folder
+# becomes part of file names, so anything else is refused (issue 13: a name such as ../x wrote
+# outside the folder).
+KNOWN_STRATEGIES = ("time", "baseline", "modified", "predictor", "oracle")
+
+
+def known_strategy(name, where):
+    if name not in KNOWN_STRATEGIES:
+        sys.exit(f"plot: {where}: unknown strategy {name[:60]!r}")
+    return name
 
 
 def column(rows, name):
@@ -352,6 +364,8 @@ def main():
     os.makedirs(os.path.join(folder, "plots"), exist_ok=True)
     with open(os.path.join(folder, "campaign.json")) as f:
         manifest = json.load(f)
+    for s in manifest["strategies"]:
+        known_strategy(s, "campaign.json")
     with open(os.path.join(folder, "summary.json")) as f:
         summary = json.load(f)
     by_strategy, inputs = campaign_rows(folder)

@@ -8,10 +8,10 @@
 #include <sstream>
 #include <string_view>
 
-#include "core/quoted_input.h"
 #include "core/input_error.h"
 #include "core/input_file.h"
 #include "core/number_format.h"
+#include "core/quoted_input.h"
 
 namespace chutesim {
 

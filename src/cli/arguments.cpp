@@ -1,8 +1,9 @@
 #include "cli/arguments.h"
 
-#include "core/quoted_input.h"
-
 #include <charconv>
+
+#include "core/quoted_input.h"
+#include "sdr/strategy_names.h"
 
 namespace chutesim::cli {
 
@@ -95,10 +96,8 @@ std::vector<std::string> commaList(const std::string& text) {
 }
 
 void requireStrategyName(const std::string& name, const std::string& option) {
-  for (const char* known : {"time", "baseline", "modified", "predictor", "oracle"}) {
-    if (name == known) return;
-  }
-  throw UsageError{option + ": unknown strategy '" + name + "' (time, baseline, modified, predictor, oracle)"};
+  if (sdr::isStrategyName(name)) return;
+  throw UsageError{option + ": unknown strategy " + quotedInput(name) + " (time, baseline, modified, predictor, oracle)"};
 }
 
 }  // namespace chutesim::cli

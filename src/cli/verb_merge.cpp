@@ -1,4 +1,5 @@
 // chutesim merge DIR... --out DIR [--cases N]
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -11,9 +12,11 @@
 #include "cli/verbs.h"
 #include "core/folder_lock.h"
 #include "core/output_file.h"
+#include "core/quoted_input.h"
 #include "mc/campaign_files.h"
 #include "mc/campaign_manifest.h"
 #include "mc/campaign_summary.h"
+#include "sdr/strategy_names.h"
 
 namespace chutesim::cli {
 namespace {
@@ -70,6 +73,9 @@ int verbMerge(const Args& args) {
     for (size_t i = 1; i < c.size(); ++i) {
       const std::vector<std::string> f = mc::splitCsv(c[i]);
       if (f.size() != width) continue;  // a row torn by an interrupted shard: a gap
+      if (!sdr::isStrategyName(f.at(1))) {
+        throw std::runtime_error(dir + "/cases.csv:" + std::to_string(i + 1) + ": unknown strategy " + quotedInput(f.at(1)));
+      }
       const std::pair<long, std::string> key{std::stol(f.at(0)), f.at(1)};
       if (std::find(strategies.begin(), strategies.end(), key.second) == strategies.end()) strategies.push_back(key.second);
       if (!rows.emplace(key, c[i]).second) {

@@ -1,4 +1,5 @@
 // chutesim predict SCENE --alpha DEG --beta DEG --rates P,Q,R --qbar PA --vinf MPS --window S [--curve FILE]
+
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -8,9 +9,9 @@
 
 #include "cli/arguments.h"
 #include "cli/verbs.h"
-#include "core/quoted_input.h"
-#include "core/output_file.h"
 #include "core/number_format.h"
+#include "core/output_file.h"
+#include "core/quoted_input.h"
 #include "scene/scenario_reader.h"
 #include "sdr/predictor_strategy.h"
 #include "sim/flight_software.h"

@@ -14,10 +14,12 @@
 #include "core/input_error.h"
 #include "core/number_format.h"
 #include "core/output_file.h"
+#include "core/quoted_input.h"
 #include "mc/campaign_files.h"
 #include "mc/campaign_manifest.h"
 #include "mc/dispersion.h"
 #include "mc/worker_pool.h"
+#include "sdr/strategy_names.h"
 #include "sim/model.h"
 #include "sim/oracle.h"
 #include "sim/simulation.h"
@@ -122,6 +124,9 @@ CampaignReport runCampaign(const ScenarioSpec& nominal, const CampaignOptions& o
     const std::string differs = manifestDifference(readManifest(manifest_path), manifest, true);
     if (!differs.empty()) throw std::runtime_error("--resume: " + options.out_dir + " holds another campaign (" + differs + ")");
     done = finishedRows(cases_path, header);
+    for (const auto& [case_index, strategy] : done) {
+      if (!sdr::isStrategyName(strategy)) throw std::runtime_error(cases_path + ": a row of unknown strategy " + quotedInput(strategy));
+    }
     keepFinishedFailures(failures_path, done);
     report.rows_resumed = static_cast<long>(done.size());
   } else {

@@ -8,8 +8,10 @@
 #include <stdexcept>
 
 #include "core/json_string.h"
-#include "core/output_file.h"
 #include "core/number_format.h"
+#include "core/output_file.h"
+#include "core/quoted_input.h"
+#include "sdr/strategy_names.h"
 
 namespace chutesim::mc {
 namespace {
@@ -71,6 +73,9 @@ CampaignManifest readManifest(const std::string& path) {
     const size_t b = item.rfind('"');
     if (a == std::string::npos || b == a) throw std::runtime_error(path + ": bad strategies");
     m.strategies.push_back(unquoted(item.substr(a, b - a + 1), path));
+    if (!sdr::isStrategyName(m.strategies.back())) {
+      throw std::runtime_error(path + ": unknown strategy " + quotedInput(m.strategies.back()));
+    }
   }
   return m;
 }

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/quoted_input.h"
 #include "core/input_error.h"
+#include "core/quoted_input.h"
 #include "scene/quantity.h"
 
 namespace chutesim {

@@ -5,8 +5,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/quoted_input.h"
 #include "core/input_error.h"
+#include "core/quoted_input.h"
 #include "scene/attribute_value.h"
 #include "scene/grammar.h"
 #include "scene/quantity.h"

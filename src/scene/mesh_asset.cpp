@@ -1,14 +1,13 @@
 #include "scene/mesh_asset.h"
 
+#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
-
-#include <assimp/Importer.hpp>
 #include <cmath>
 
-#include "core/quoted_input.h"
 #include "core/input_error.h"
+#include "core/quoted_input.h"
 
 namespace chutesim {
 namespace {

@@ -3,8 +3,8 @@
 #include <charconv>
 #include <cmath>
 
-#include "core/quoted_input.h"
 #include "core/input_error.h"
+#include "core/quoted_input.h"
 
 namespace chutesim {
 namespace {

@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <map>
 
-#include "core/quoted_input.h"
 #include "core/input_error.h"
 #include "core/number_format.h"
+#include "core/quoted_input.h"
 #include "scene/attribute_value.h"
 #include "scene/quantity.h"
 #include "scene/scene_path.h"

@@ -36,11 +36,14 @@ def fresh(name):
     return path
 
 
-def run(args, limit=None):
+def run(args, limit=None, name=None):
+    """With a limit, the disk fills after that many bytes (to files whose path ends with name, if given)."""
     env = dict(os.environ)
     if limit is not None:
         env["LD_PRELOAD"] = shim
         env["CHUTESIM_FAULT_WRITE_BYTES"] = str(limit)
+        if name:
+            env["CHUTESIM_FAULT_WRITE_NAME"] = name
         # The shim is preloaded ahead of a sanitizer build's runtime.
         env["ASAN_OPTIONS"] = (env.get("ASAN_OPTIONS", "") + ":verify_asan_link_order=0").lstrip(":")
     return subprocess.run([chutesim, *args], capture_output=True, text=True, timeout=1800, env=env)
@@ -97,10 +100,11 @@ nominal = os.path.join(source, "scenes", "nominal.xml")
 ok_dir = fresh("run_ok")
 check(run(["run", nominal, "--out", ok_dir]).returncode == 0, "run with room on the disk")
 total = folder_bytes(ok_dir)
-for limit, what in [(0, "an empty disk"), (total // 2, "full mid time history"), (total - 10, "full at summary.json")]:
-    d = fresh(f"run_full_{limit}")
+for limit, name, what in [(0, None, "an empty disk"), (total // 2, None, "full mid time history"),
+                          (0, "summary.json.partial", "full at summary.json")]:
+    d = fresh(f"run_full_{limit}_{name}")
     os.makedirs(d)
-    r = run(["run", nominal, "--out", d], limit)
+    r = run(["run", nominal, "--out", d], limit, name)
     write_error(r, "run", d, f"run, {what}")
     check("wrote" not in r.stdout, f"run, {what}: no 'wrote' line")
     whole_or_absent(d, ["summary.json", "events.csv"], f"run, {what}")
@@ -123,7 +127,7 @@ r = run([*mc_args, "--out", full_mc, "--resume"])
 check(r.returncode == 0 and rows(full_mc) == reference,
       "mc --resume with room again: the uninterrupted campaign's rows, none lost, none twice")
 full_end = fresh("mc_full_at_summary")
-r = run([*mc_args, "--out", full_end], folder_bytes(reference_dir) - 10)
+r = run([*mc_args, "--out", full_end], 0, "summary.json.partial")
 write_error(r, "mc", full_end, "mc, full at summary.json")
 whole_or_absent(full_end, ["summary.json", "campaign.json"], "mc, full at summary.json")
 check(rows(full_end) == reference, "mc, full at summary.json: every row was finished and kept")
@@ -167,7 +171,7 @@ sweep = ["stress", short, "--grid", "alpha_deg=140,180", "--event", "drogue_mort
 sweep_ok = fresh("stress_ok")
 check(run([*sweep, "--out", sweep_ok]).returncode == 0, "stress with room on the disk")
 sweep_full = fresh("stress_full")
-r = run([*sweep, "--out", sweep_full], folder_bytes(sweep_ok) - 10)
+r = run([*sweep, "--out", sweep_full], 0, "grid.csv.partial")
 write_error(r, "stress", sweep_full, "stress, full at the end")
 whole_or_absent(sweep_full, ["stress.json", "grid.csv"], "stress, full at the end")
 
@@ -229,6 +233,40 @@ r = run([*sweep, "--out", sweep_ok])
 check(r.returncode == 2 and "already holds outputs" in r.stderr, f"stress into a sweep's folder is refused: {r.stderr.strip()[:120]}")
 r = run(["merge", *shards, "--out", shards[0], "--cases", "6"])
 check(r.returncode == 2 and "already holds outputs" in r.stderr, f"merge into a shard's folder is refused: {r.stderr.strip()[:120]}")
+
+# --- names read from a folder never become paths: a crafted campaign.json or cases.csv strategy is
+# refused by plot, merge and --resume, and the plot script checks again.
+def crafted(name, edit_cases=None):
+    d = fresh(name)
+    shutil.copytree(reference_dir, d)
+    os.remove(os.path.join(d, ".chutesim.lock"))
+    if edit_cases:
+        path = os.path.join(d, "cases.csv")
+        with open(path) as f:
+            lines = f.read().splitlines(True)
+        with open(path, "w") as f:
+            f.writelines(edit_cases(lines))
+    return d
+
+outside = os.path.join(work, "evil")
+bad_manifest = crafted("crafted_manifest")
+with open(os.path.join(bad_manifest, "campaign.json")) as f:
+    text = f.read()
+with open(os.path.join(bad_manifest, "campaign.json"), "w") as f:
+    f.write(text.replace('"strategies": ["time", "baseline"]', '"strategies": ["../../evil"]'))
+r = run(["plot", bad_manifest, "--case", "0"])
+check(r.returncode != 0 and "unknown strategy '../../evil'" in r.stderr and not os.path.exists(outside),
+      f"plot refuses a campaign.json strategy that is a path: {r.stderr.strip()[:140]}")
+bad_rows = crafted("crafted_cases", edit_cases=lambda lines: lines + ["5,../evil" + lines[1][lines[1].index(",", 2):]])
+r = run(["merge", bad_rows, "--out", fresh("crafted_merged"), "--cases", "6"])
+check(r.returncode != 0 and "unknown strategy '../evil'" in r.stderr, f"merge refuses a cases.csv strategy that is a path: {r.stderr.strip()[:140]}")
+r = run([*mc_args, "--out", bad_rows, "--resume"])
+check(r.returncode != 0 and "unknown strategy '../evil'" in r.stderr, f"--resume refuses it: {r.stderr.strip()[:140]}")
+plot_python = os.environ.get("CHUTESIM_PYTHON") or ("/usr/bin/python3" if os.path.exists("/usr/bin/python3") else "python3")
+p = subprocess.run([plot_python, os.path.join(source, "tools", "plot_campaign.py"), bad_rows, "--case", "0"],
+                   capture_output=True, text=True, timeout=600)
+check(p.returncode != 0 and "unknown strategy '../evil'" in p.stderr and not os.path.exists(os.path.join(work, "evil.png")),
+      f"the plot script refuses it too: {p.stderr.strip()[-140:]}")
 
 if failures:
     print(f"{len(failures)} check(s) failed")
