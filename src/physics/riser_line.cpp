@@ -38,7 +38,7 @@ constexpr double kFrictionSettled = 1e-2;
 // longer at its end than the linear model says by L theta^2 / 2: at a fine division (short L) and
 // a whipping line, that error would otherwise be taken as stretch, one step after another.
 constexpr double kLinearisationStrain = 1e-5;
-// A segment within this fraction of its length of its rest length counts as taut (pulls()).
+// A segment within this fraction of its length of its rest length counts as taut (taut()).
 constexpr double kTautMargin = 1e-9;
 
 Mat3 outer(const Vec3& n) { return n * n.transpose(); }
@@ -402,9 +402,7 @@ void RiserLine::linearise(Segment& s, double h, const Vec3& dv_lin) const {
   const Vec3 chord = s.start + h * dv_lin;
   const double length = chord.norm();
   if (length <= 1e-9) return;  // the ends meet: keep the last linearisation (a slack segment)
-  s.length = length;
   s.n = chord / length;
-  s.stretch = length - m_segment_length;
   const double tension = tensionAt(s, h, length);
   const Mat3 nn_t = outer(s.n);
   s.a = h * ((m_k + m_c / h) * nn_t + (std::max(tension, 0.0) / length) * (Mat3::Identity() - nn_t));

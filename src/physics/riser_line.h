@@ -125,10 +125,9 @@ class RiserLine {
     bool exists = false, active = false;
     Vec3 start = Vec3::UnitX();  // the chord j -> j+1 at the start of the step (m)
     double start_length = 0;     // its length (m)
-    // The linearisation point (linearise()): the chord's length, direction and stretch there, and
-    // the force on point j as pull + a (v'_{j+1} - v'_j).
+    // The linearisation point (linearise()): the chord's direction there, and the force on point
+    // j as pull + a (v'_{j+1} - v'_j).
     Vec3 n = Vec3::UnitX();
-    double length = 0, stretch = 0;
     Vec3 pull = Vec3::Zero();
     Mat3 a = Mat3::Zero();    // h K
     double tension_N = 0;
