@@ -41,11 +41,15 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tinyxml2 REQUIRED)
 find_package(assimp REQUIRED)
+# JSON read back (campaign.json, stress.json, a run's summary.json) goes through a real parser.
+find_package(nlohmann_json 3 REQUIRED)
 
 include(cmake/modules.cmake)
 
 # One library per module; PRIVATE links make the module graph of DESIGN.md a link-time check.
-chutesim_module(core    PUBLIC_DEPS Eigen3::Eigen)
+chutesim_module(core    PUBLIC_DEPS Eigen3::Eigen nlohmann_json::nlohmann_json)
+# The program version is part of a campaign's identity (mc/campaign_manifest), so the core holds it.
+target_compile_definitions(chutesim_core PUBLIC CHUTESIM_VERSION="${PROJECT_VERSION}")
 chutesim_module(aero    PUBLIC_DEPS chutesim_core)
 chutesim_module(scene   PUBLIC_DEPS chutesim_core chutesim_aero PRIVATE_DEPS tinyxml2::tinyxml2 assimp::assimp)
 chutesim_module(physics PUBLIC_DEPS chutesim_core PRIVATE_DEPS PkgConfig::BULLET)
@@ -73,8 +77,7 @@ file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cp
 add_executable(chutesim ${CLI_SOURCES})
 target_link_libraries(chutesim PRIVATE chutesim_render chutesim_mc chutesim_sim chutesim_scene chutesim_aero chutesim_core)
 # The plot script and the default capsule mesh are found beside the sources.
-target_compile_definitions(chutesim PRIVATE CHUTESIM_VERSION="${PROJECT_VERSION}"
-                                            CHUTESIM_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools"
+target_compile_definitions(chutesim PRIVATE CHUTESIM_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools"
                                             CHUTESIM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 
 if(CHUTESIM_FUZZ)

@@ -51,3 +51,10 @@ add_test(NAME write_faults
                  $<TARGET_FILE:chutesim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/write_faults_work
                  $<TARGET_FILE:chutesim_full_disk_shim>)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/write_faults_work)
+
+# What is read back (issue 13): campaigns identified by content (another checkout is the same
+# campaign, an edited scene or table is not), and every number and JSON file read back checked with
+# its file, line and column; every JSON output strict JSON.
+add_test(NAME campaign_inputs
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_campaign_inputs.py
+                 $<TARGET_FILE:chutesim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/campaign_inputs_work)

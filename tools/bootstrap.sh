@@ -15,7 +15,8 @@ esac
 
 packages=(build-essential cmake pkg-config libbullet-dev libbullet-extras-dev libeigen3-dev
           libtinyxml2-dev libassimp-dev doctest-dev libpng-dev libosmesa6-dev ffmpeg python3
-          librandom123-dev python3-matplotlib python3-scipy python3-numpy libfreetype-dev fonts-dejavu-core)
+          librandom123-dev python3-matplotlib python3-scipy python3-numpy libfreetype-dev fonts-dejavu-core
+          nlohmann-json3-dev)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -13,6 +13,7 @@ import csv
 import json
 import math
 import os
+import re
 import sys
 
 import matplotlib
@@ -31,19 +32,52 @@ def colour(strategy):
     return COLOURS.get(strategy, "#9467bd")
 
 
+class Rows(list):
+    """The data rows of a CSV file, with the file's path and each row's line number."""
+
+    def __init__(self, path, rows, lines):
+        super().__init__(rows)
+        self.path, self.lines = path, lines
+
+
 def read_csv(path):
     with open(path, newline="") as f:
-        rows = list(csv.reader(f))
+        reader = csv.reader(f)
+        rows, lines = [], []
+        for row in reader:
+            rows.append(row)
+            lines.append(reader.line_num)
     if not rows:
         sys.exit(f"plot: {path} is empty")
-    return rows[0], rows[1:]
+    return rows[0], Rows(path, rows[1:], lines[1:])
 
 
-def number(text):
-    try:
-        return float(text)
-    except ValueError:
+# A number as chutesim writes it (std::to_chars): what C++ std::from_chars reads back, and nothing
+# Python's float() would also take ("1_000", " 1", "infinity"). An empty cell (a value not computed
+# yet) and nan are NaN. Anything else stops the script at its file, line and column (issue 13).
+NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|-?inf|nan")
+
+
+def number(text, path, line, row, k):
+    if text == "":
         return math.nan
+    if not NUMBER.fullmatch(text):
+        column = sum(len(field) + 1 for field in row[:k]) + 1  # exact for unquoted fields, as these are
+        sys.exit(f"plot: {path}:{line}:{column}: {text[:60]!r} is not a number")
+    return float(text)
+
+
+def load_json(path):
+    """A JSON file chutesim wrote, parsed strictly (no NaN or Infinity), or a message at its place."""
+    def refuse(name):
+        raise ValueError(f"{name} is not JSON")
+    try:
+        with open(path) as f:
+            return json.load(f, parse_constant=refuse)
+    except json.JSONDecodeError as e:
+        sys.exit(f"plot: {path}:{e.lineno}:{e.colno}: not valid JSON: {e.msg}")
+    except (OSError, ValueError) as e:
+        sys.exit(f"plot: {path}: {e}")
 
 
 def campaign_rows(folder):
@@ -52,10 +86,11 @@ def campaign_rows(folder):
     first_result = header.index("outcome")
     inputs = header[3:first_result]  # case, strategy, seed_key, then one column per dispersion
     by_strategy = {}
-    for row in body:
+    for row, line in zip(body, body.lines):
         if len(row) != len(header):
             continue  # a torn last line of an interrupted campaign
         r = dict(zip(header, row))
+        r[PLACE] = (body.path, line, row, header)
         if r["outcome"] != "completed":
             continue
         by_strategy.setdefault(known_strategy(r["strategy"], "cases.csv"), []).append(r)
@@ -74,8 +109,15 @@ def known_strategy(name, where):
     return name
 
 
+PLACE = object()  # the key under which a row dict keeps (path, line, fields, header)
+
+
 def column(rows, name):
-    return np.array([number(r[name]) for r in rows])
+    values = []
+    for r in rows:
+        path, line, row, header = r[PLACE]
+        values.append(number(r[name], path, line, row, header.index(name)))
+    return np.array(values)
 
 
 def save(fig, folder, name):
@@ -197,9 +239,8 @@ def read_series(case_dir, strategy):
         if name == "phase":
             data[name] = [row[i] for row in body]
         else:
-            data[name] = np.array([number(row[i]) for row in body])
-    with open(os.path.join(case_dir, strategy, "summary.json")) as f:
-        data["summary"] = json.load(f)
+            data[name] = np.array([number(row[i], path, line, row, i) for row, line in zip(body, body.lines)])
+    data["summary"] = load_json(os.path.join(case_dir, strategy, "summary.json"))
     return data
 
 
@@ -362,12 +403,10 @@ def main():
     args = parser.parse_args()
     folder, case = args.folder, args.case
     os.makedirs(os.path.join(folder, "plots"), exist_ok=True)
-    with open(os.path.join(folder, "campaign.json")) as f:
-        manifest = json.load(f)
+    manifest = load_json(os.path.join(folder, "campaign.json"))
     for s in manifest["strategies"]:
         known_strategy(s, "campaign.json")
-    with open(os.path.join(folder, "summary.json")) as f:
-        summary = json.load(f)
+    summary = load_json(os.path.join(folder, "summary.json"))
     by_strategy, inputs = campaign_rows(folder)
     if not by_strategy:
         sys.exit("plot: no completed case in cases.csv")
@@ -384,8 +423,7 @@ def main():
     series = {s: d for s in manifest["strategies"] if (d := read_series(case_dir, s)) is not None}
     case_figures = []
     if series:
-        with open(os.path.join(case_dir, "release_parameters.json")) as f:
-            release = json.load(f)
+        release = load_json(os.path.join(case_dir, "release_parameters.json"))
         case_figures.append(("Total AoA through release", aoa_history_figure(series, folder, case)))
         case_figures.append(("Phase planes (paper figures 9 and 11)", phase_plane_figure(series, folder, case)))
         if "baseline" in series or "modified" in series:

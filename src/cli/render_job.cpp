@@ -12,7 +12,8 @@
 #include <map>
 #include <stdexcept>
 
-#include "core/json_string.h"
+#include "core/csv_reader.h"
+#include "core/json_file.h"
 #include "core/number_format.h"
 #include "render/image.h"
 #include "render/renderer.h"
@@ -28,19 +29,6 @@ namespace fs = std::filesystem;
 
 double secondsSince(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
-// summary.json as written by sim/run_outputs.cpp: one key per line.
-std::map<std::string, std::string> summaryFields(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  return jsonLineFields(in);
-}
-
-double numberField(const std::map<std::string, std::string>& f, const std::string& key, const std::string& path) {
-  const auto it = f.find(key);
-  if (it == f.end()) throw std::runtime_error(path + ": no \"" + key + "\"");
-  return std::stod(it->second);
 }
 
 }  // namespace
@@ -79,20 +67,23 @@ RecordedRun flyForRender(const Model& model, std::uint64_t seed, const std::stri
 RecordedRun loadRecordedRun(const std::string& dir) {
   RecordedRun out;
   const std::string summary = (fs::path(dir) / "summary.json").string();
-  const auto f = summaryFields(summary);
+  const Json f = readJsonFile(summary, "run summary");
   out.snapshots = readSnapshots((fs::path(dir) / "snapshots.csv").string());
   if (out.snapshots.empty()) throw std::runtime_error(dir + "/snapshots.csv holds no snapshot");
-  out.label.strategy = f.count("strategy") ? jsonUnquoted(f.at("strategy")) : "?";
-  out.label.title = f.count("scene") ? fs::path(jsonUnquoted(f.at("scene"))).filename().string() : dir;
-  out.label.release_time_s = numberField(f, "release_time_s", summary);
-  out.label.window_open_time_s = numberField(f, "window_open_time_s", summary);
+  out.label.strategy = f.contains("strategy") ? jsonStringField(f, "strategy", summary) : "?";
+  out.label.title = f.contains("scene") ? fs::path(jsonStringField(f, "scene", summary)).filename().string() : dir;
+  // A run that never released (or never opened its window) has null there: no marker is drawn.
+  out.label.release_time_s = jsonNumberField(f, "release_time_s", summary, true);
+  out.label.window_open_time_s = jsonNumberField(f, "window_open_time_s", summary, true);
+  if (!std::isfinite(out.label.release_time_s)) out.label.release_time_s = -1;
+  if (!std::isfinite(out.label.window_open_time_s)) out.label.window_open_time_s = -1;
   // The window's close is an event of the run.
-  std::ifstream events((fs::path(dir) / "events.csv").string(), std::ios::binary);
-  std::string line;
-  while (std::getline(events, line)) {
-    const size_t comma = line.find(',');
-    if (comma != std::string::npos && line.compare(comma + 1, 13, "window_close,") == 0) {
-      out.label.window_close_time_s = std::stod(line.substr(0, comma));
+  const std::string events = (fs::path(dir) / "events.csv").string();
+  if (fs::exists(events)) {
+    CsvReader in(events, "events file");
+    if (in.next()) in.takeHeader();
+    while (in.next()) {
+      if (in.size() >= 2 && in.field(1) == "window_close") out.label.window_close_time_s = in.number(0);
     }
   }
   return out;

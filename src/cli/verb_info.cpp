@@ -7,6 +7,7 @@
 #include "cli/verbs.h"
 #include "scene/scenario_reader.h"
 #include "sim/model.h"
+#include "core/json_string.h"
 #include "core/number_format.h"
 
 namespace chutesim::cli {
@@ -59,7 +60,7 @@ int verbInfo(const Args& args) {
     std::cout << "{";
     bool first = true;
     for (const Row& r : rows) {
-      std::cout << (first ? "" : ", ") << "\"" << r.key << "\": " << (std::isfinite(r.value) ? formatNumber(r.value) : "null");
+      std::cout << (first ? "" : ", ") << "\"" << r.key << "\": " << jsonNumber(r.value);
       first = false;
     }
     std::cout << "}\n";

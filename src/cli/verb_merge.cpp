@@ -10,7 +10,9 @@
 #include "cli/arguments.h"
 #include "cli/output_folder.h"
 #include "cli/verbs.h"
+#include "core/csv_reader.h"
 #include "core/folder_lock.h"
+#include "core/input_error.h"
 #include "core/output_file.h"
 #include "core/quoted_input.h"
 #include "mc/campaign_files.h"
@@ -21,15 +23,11 @@
 namespace chutesim::cli {
 namespace {
 
-std::vector<std::string> lines(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  std::vector<std::string> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (!line.empty()) out.push_back(line);
-  }
-  return out;
+// "case N is not of shard K/N" when the row at `in` is not of the shard `m` flew, else "".
+void checkShard(const CsvReader& in, long case_index, const mc::CampaignManifest& m) {
+  if (case_index % m.shard_count == m.shard_index) return;
+  throw InputError(in.at(0), "case " + std::to_string(case_index) + " is not of shard " + std::to_string(m.shard_index) +
+                                 "/" + std::to_string(m.shard_count));
 }
 
 }  // namespace
@@ -56,7 +54,6 @@ int verbMerge(const Args& args) {
   if (!out_dir) throw UsageError{"needs --out DIR"};
   namespace fs = std::filesystem;
   std::string header;
-  std::vector<std::string> strategies;
   std::map<std::pair<long, std::string>, std::string> rows;
   std::vector<std::string> failure_rows;
   mc::CampaignManifest manifest;
@@ -65,29 +62,43 @@ int verbMerge(const Args& args) {
     if (dir == a.positional().front()) manifest = m;
     const std::string differs = mc::manifestDifference(manifest, m, false);
     if (!differs.empty()) throw std::runtime_error(dir + " is of another campaign than " + a.positional().front() + " (" + differs + ")");
-    const std::vector<std::string> c = lines((fs::path(dir) / "cases.csv").string());
-    if (c.empty()) throw std::runtime_error(dir + "/cases.csv is empty");
-    if (header.empty()) header = c[0];
-    if (c[0] != header) throw std::runtime_error(dir + "/cases.csv: its header differs from the first shard's");
-    const size_t width = mc::splitCsv(header).size();
-    for (size_t i = 1; i < c.size(); ++i) {
-      const std::vector<std::string> f = mc::splitCsv(c[i]);
-      if (f.size() != width) continue;  // a row torn by an interrupted shard: a gap
-      if (!sdr::isStrategyName(f.at(1))) {
-        throw std::runtime_error(dir + "/cases.csv:" + std::to_string(i + 1) + ": unknown strategy " + quotedInput(f.at(1)));
+    CsvReader in((fs::path(dir) / "cases.csv").string(), "cases file");
+    if (!in.next()) throw std::runtime_error(dir + "/cases.csv is empty");
+    if (header.empty()) header = in.line();
+    if (in.line() != header) throw std::runtime_error(dir + "/cases.csv: its header differs from the first shard's");
+    in.takeHeader();
+    while (in.next()) {
+      if (in.torn()) break;  // a row torn by an interrupted shard: a gap
+      if (in.size() != in.header().size()) {
+        throw InputError(fileLocation(in.path(), static_cast<int>(in.lineNumber())),
+                         std::to_string(in.size()) + " fields, the header has " + std::to_string(in.header().size()));
       }
-      const std::pair<long, std::string> key{std::stol(f.at(0)), f.at(1)};
-      if (std::find(strategies.begin(), strategies.end(), key.second) == strategies.end()) strategies.push_back(key.second);
-      if (!rows.emplace(key, c[i]).second) {
-        throw std::runtime_error("case " + std::to_string(key.first) + " " + key.second + " appears twice (" + dir + ")");
+      // The case index is bounded by the campaign before it keys anything (a crafted 999999999999
+      // once sized the list of gaps).
+      const long case_index = static_cast<long>(in.integer(0, 0, m.cases - 1));
+      checkShard(in, case_index, m);
+      const std::string& strategy = in.field(1);
+      if (!sdr::isStrategyName(strategy)) throw InputError(in.at(1), "unknown strategy " + quotedInput(strategy));
+      if (std::find(m.strategies.begin(), m.strategies.end(), strategy) == m.strategies.end()) {
+        throw InputError(in.at(1), "strategy " + quotedInput(strategy) + " is not of this campaign");
+      }
+      if (!rows.emplace(std::make_pair(case_index, strategy), in.line()).second) {
+        throw InputError(in.at(0), "case " + std::to_string(case_index) + " " + strategy + " appears twice");
       }
     }
     const std::string fpath = (fs::path(dir) / "failures.csv").string();
     if (fs::exists(fpath)) {
-      const std::vector<std::string> f = lines(fpath);
-      failure_rows.insert(failure_rows.end(), f.size() > 1 ? f.begin() + 1 : f.end(), f.end());
+      CsvReader f(fpath, "failures file");
+      f.next();  // the header
+      while (f.next()) {
+        if (f.torn()) break;
+        checkShard(f, static_cast<long>(f.integer(0, 0, m.cases - 1)), m);
+        if (!sdr::isStrategyName(f.field(1))) throw InputError(f.at(1), "unknown strategy " + quotedInput(f.field(1)));
+        failure_rows.push_back(f.line());
+      }
     }
   }
+  const std::vector<std::string>& strategies = manifest.strategies;
   long expected = static_cast<long>(a.boundedValue("cases", manifest.cases, 1, 10000000));
   for (const auto& [key, row] : rows) expected = std::max(expected, key.first + 1);
   manifest.cases = expected;

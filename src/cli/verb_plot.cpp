@@ -14,6 +14,7 @@
 #include "cli/child_process.h"
 #include "cli/verbs.h"
 #include "core/output_file.h"
+#include "core/json_string.h"
 #include "core/number_format.h"
 #include "mc/campaign.h"
 #include "mc/campaign_files.h"
@@ -90,6 +91,12 @@ int verbPlot(const Args& args) {
 
   // The chosen case, flown as the campaign flew it, by every strategy but the oracle.
   const ScenarioSpec nominal = readScenario(manifest.scene);
+  const std::string differs = mc::manifestDifference(
+      manifest, mc::campaignManifest(nominal, manifest.seed, manifest.cases, manifest.strategies, manifest.shard_index,
+                                     manifest.shard_count, manifest.oracle_grid_s), true);
+  if (!differs.empty()) {
+    throw std::runtime_error(manifest.scene + " no longer flies the campaign of " + dir.string() + " (" + differs + ")");
+  }
   const ScenarioSpec dispersed = mc::disperse(nominal, manifest.seed, static_cast<std::uint64_t>(index), nullptr);
   const Model model = buildModel(dispersed);
   const fs::path case_dir = dir / ("case_" + std::to_string(index));
@@ -103,9 +110,9 @@ int verbPlot(const Args& args) {
   }
   // The strategies' thresholds, for the percentage figures.
   writeAtomically((case_dir / "release_parameters.json").string(),
-                  "{\"trigger_pct\": " + formatNumber(model.scene.release.trigger_pct) + ", \"pitch_band_pct\": " +
-                      formatNumber(model.scene.release.pitch_band_pct) + ", \"rate_hz\": " +
-                      formatNumber(model.scene.release.rate_hz) + "}\n");
+                  "{\"trigger_pct\": " + jsonNumber(model.scene.release.trigger_pct) + ", \"pitch_band_pct\": " +
+                      jsonNumber(model.scene.release.pitch_band_pct) + ", \"rate_hz\": " +
+                      jsonNumber(model.scene.release.rate_hz) + "}\n");
   std::cout << "chutesim plot: case " << index << " flown by every strategy into " << case_dir.string() << "\n";
   std::cout.flush();  // before the child writes to the same stream
   const int rc = runProgram({plotPython(), plotScript(), dir.string(), "--case", std::to_string(index)});

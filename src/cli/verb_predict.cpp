@@ -9,6 +9,7 @@
 
 #include "cli/arguments.h"
 #include "cli/verbs.h"
+#include "core/json_string.h"
 #include "core/number_format.h"
 #include "core/output_file.h"
 #include "core/quoted_input.h"
@@ -97,8 +98,8 @@ int verbPredict(const Args& args) {
     throw std::runtime_error("the prediction is not finite from these inputs (energy_now_J " + formatNumber(p.energy_now_J) +
                              "): rates, --qbar or --vinf far outside any flight");
   }
-  std::cout << "{\"t_go_s\": " << formatNumber(p.t_go_s) << ", \"energy_now_J\": " << formatNumber(p.energy_now_J)
-            << ", \"energy_min_J\": " << formatNumber(p.energy_min_J) << ", \"steps\": " << p.steps
+  std::cout << "{\"t_go_s\": " << jsonNumber(p.t_go_s) << ", \"energy_now_J\": " << jsonNumber(p.energy_now_J)
+            << ", \"energy_min_J\": " << jsonNumber(p.energy_min_J) << ", \"steps\": " << p.steps
             << ", \"hit_limit\": " << (p.hit_limit ? "true" : "false") << "}\n";
   if (const auto file = a.value("curve")) {
     std::ostringstream out;

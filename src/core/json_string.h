@@ -1,19 +1,16 @@
 #pragma once
-// JSON string literals for the files chutesim writes (summary.json, campaign.json): the escapes
-// JSON requires, and the inverse for reading back what was written.
-#include <istream>
-#include <map>
+// The JSON values chutesim writes (summary.json, campaign.json, stress.json): string literals with the
+// escapes JSON requires, and numbers by one rule. JSON that is read back goes through a real parser
+// (core/json_file.h).
 #include <string>
 
 namespace chutesim {
 
 std::string jsonQuoted(const std::string& s);
-// The string a jsonQuoted() literal stands for; std::invalid_argument if `literal` is not one.
-std::string jsonUnquoted(const std::string& literal);
 
-// The top-level fields of a JSON object written one key per line, as chutesim writes its
-// summary.json and campaign.json: key -> the value's text (a literal, a number, [..] or {..} on
-// that line), trailing comma removed. Nested lines are read as fields too; callers ask for theirs.
-std::map<std::string, std::string> jsonLineFields(std::istream& in);
+// A number as JSON: the shortest round-trip text (core/number_format.h), "-0.0" for negative zero
+// (which "-0" would lose), and null for NaN and the infinities, which JSON has no text for. Every JSON number chutesim writes goes through here, so
+// that every JSON output is valid JSON (issue 13: predict once printed nan).
+std::string jsonNumber(double value);
 
 }  // namespace chutesim

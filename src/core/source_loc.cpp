@@ -11,8 +11,16 @@ std::string SourceLoc::str() const {
   std::string s;
   s.append(file.empty() ? std::string("<input>") : boundedInput(file, kQuotedPathChars));
   if (line > 0) s.append(":").append(std::to_string(line));
+  if (line > 0 && column > 0) s.append(":").append(std::to_string(column));
   if (!element.empty()) s.append(": <").append(boundedInput(element)).append(">");
   return s;
+}
+
+SourceLoc fileLocation(const std::string& file, int line) {
+  SourceLoc loc;
+  loc.file = file;
+  loc.line = line;
+  return loc;
 }
 
 // The last guard on a message's length (each quoted input is bounded where it is quoted).

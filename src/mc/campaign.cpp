@@ -108,14 +108,8 @@ CampaignReport runCampaign(const ScenarioSpec& nominal, const CampaignOptions& o
   const std::vector<std::string> riser_labels = riserLabels(nominal);
   const std::string header = casesHeader(nominal, riser_labels);
 
-  CampaignManifest manifest;
-  manifest.scene = fs::absolute(nominal.path).lexically_normal().string();
-  manifest.seed = options.seed;
-  manifest.cases = options.cases;
-  manifest.strategies = options.strategies;
-  manifest.shard_index = options.shard_index;
-  manifest.shard_count = options.shard_count;
-  manifest.oracle_grid_s = options.oracle_grid_s;
+  const CampaignManifest manifest = campaignManifest(nominal, options.seed, options.cases, options.strategies,
+                                                     options.shard_index, options.shard_count, options.oracle_grid_s);
   const std::string manifest_path = (fs::path(options.out_dir) / "campaign.json").string();
 
   // Resume: what is already finished is kept and skipped; a torn last line (kill -9 mid-write) is cut.
@@ -123,11 +117,15 @@ CampaignReport runCampaign(const ScenarioSpec& nominal, const CampaignOptions& o
   if (options.resume && fs::exists(cases_path)) {
     const std::string differs = manifestDifference(readManifest(manifest_path), manifest, true);
     if (!differs.empty()) throw std::runtime_error("--resume: " + options.out_dir + " holds another campaign (" + differs + ")");
-    done = finishedRows(cases_path, header);
-    for (const auto& [case_index, strategy] : done) {
-      if (!sdr::isStrategyName(strategy)) throw std::runtime_error(cases_path + ": a row of unknown strategy " + quotedInput(strategy));
-    }
-    keepFinishedFailures(failures_path, done);
+    done = finishedRows(cases_path, header, options.cases, [&options](const CsvReader& row) {
+      const long long case_index = row.integer(0, 0, options.cases - 1);
+      if (case_index % options.shard_count != options.shard_index) {
+        throw InputError(row.at(0), "case " + std::to_string(case_index) + " is not of shard " +
+                                        std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count));
+      }
+      if (!sdr::isStrategyName(row.field(1))) throw InputError(row.at(1), "unknown strategy " + quotedInput(row.field(1)));
+    });
+    keepFinishedRows(failures_path, kFailuresHeader, "failures file", done);
     report.rows_resumed = static_cast<long>(done.size());
   } else {
     writeAtomically(cases_path, header + "\n");

@@ -1,14 +1,14 @@
 #include "mc/campaign_files.h"
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <stdexcept>
 #include <string_view>
 
+#include "core/input_error.h"
 #include "core/number_format.h"
 #include "core/output_file.h"
+#include "core/quoted_input.h"
 
 namespace chutesim::mc {
 namespace {
@@ -116,101 +116,58 @@ std::string failureRow(long case_index, const std::string& strategy, std::uint64
   return row;
 }
 
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string field;
-  bool quoted = false;
-  for (size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        field += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        field += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      out.push_back(field);
-      field.clear();
-    } else {
-      field += c;
-    }
-  }
-  out.push_back(field);
-  return out;
-}
-
-std::set<std::pair<long, std::string>> finishedRows(const std::string& path, const std::string& header) {
-  std::string text;
-  {
-    std::ifstream in(path, std::ios::binary);
-    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-  // A row is finished only with its newline: cut a torn tail left by a kill -9 mid-write.
-  const size_t last_newline = text.rfind('\n');
-  const size_t keep = last_newline == std::string::npos ? 0 : last_newline + 1;
-  if (keep != text.size()) std::filesystem::resize_file(path, keep);
-  text.resize(keep);
+std::set<std::pair<long, std::string>> finishedRows(const std::string& path, const std::string& header,
+                                                  long first_count, const RowCheck& check_row) {
+  CsvReader in(path, "file to resume");
+  if (!in.next()) throw std::runtime_error(path + ": empty; run without --resume");
+  if (in.line() != header) throw std::runtime_error(path + ": header differs from this campaign's (another scene or dispersions?)");
+  in.takeHeader();
+  std::uintmax_t whole = in.line().size() + 1;  // bytes of the header and the finished rows
   std::set<std::pair<long, std::string>> done;
-  size_t pos = 0;
-  bool first = true;
-  while (pos < text.size()) {
-    const size_t end = text.find('\n', pos);
-    const std::string line = text.substr(pos, end - pos);
-    pos = end + 1;
-    if (first) {
-      if (line != header) throw std::runtime_error(path + ": header differs from this campaign's (another scene or dispersions?)");
-      first = false;
-      continue;
+  while (in.next()) {
+    // A row is finished only with its newline: a torn tail left by a kill -9 mid-write is cut off.
+    if (in.torn()) break;
+    if (in.size() != in.header().size()) {
+      throw InputError(fileLocation(path, static_cast<int>(in.lineNumber())),
+                       std::to_string(in.size()) + " fields, the header has " + std::to_string(in.header().size()));
     }
-    const std::vector<std::string> f = splitCsv(line);
-    if (f.size() < 2) continue;
-    done.insert({std::stol(f[0]), f[1]});
+    const long first = static_cast<long>(in.integer(0, 0, first_count - 1));
+    if (check_row) check_row(in);
+    if (!done.insert({first, in.field(1)}).second) {
+      throw InputError(in.at(0), "row " + std::to_string(first) + " " + quotedInput(in.field(1)) + " appears twice");
+    }
+    whole += in.line().size() + 1;
   }
-  if (first) throw std::runtime_error(path + ": empty; run without --resume");
+  if (std::filesystem::file_size(path) != whole) std::filesystem::resize_file(path, whole);
   return done;
 }
 
-void keepFinishedFailures(const std::string& path, const std::set<std::pair<long, std::string>>& done) {
-  std::ifstream in(path, std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  in.close();
-  std::string kept = std::string(kFailuresHeader) + "\n";
-  size_t pos = text.find('\n');  // past the header
-  while (pos != std::string::npos && pos + 1 < text.size()) {
-    const size_t start = pos + 1;
-    pos = text.find('\n', start);
-    if (pos == std::string::npos) break;  // a torn tail: no newline
-    const std::string line = text.substr(start, pos - start);
-    const std::vector<std::string> f = splitCsv(line);
-    if (f.size() < 2 || f[0].empty() || f[0].find_first_not_of("0123456789") != std::string::npos) continue;
-    if (done.count({std::stol(f[0]), f[1]})) kept += line + "\n";
+void keepFinishedRows(const std::string& path, const std::string& header, const std::string& what,
+                      const std::set<std::pair<long, std::string>>& done) {
+  std::string kept = header + "\n";
+  if (std::filesystem::exists(path)) {
+    CsvReader in(path, what);
+    in.next();  // the header
+    while (in.next()) {
+      if (in.torn()) break;  // an interrupted write: the row is not kept
+      const long first = static_cast<long>(in.integer(0, 0, std::numeric_limits<long>::max()));
+      if (done.count({first, in.field(1)})) kept += in.line() + "\n";
+    }
   }
   writeAtomically(path, kept);
 }
 
 std::vector<CaseMin> completedMins(const std::string& cases_csv) {
-  std::ifstream in(cases_csv, std::ios::binary);
-  std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error("cannot read " + cases_csv + " (or it is empty)");
-  const std::vector<std::string> header = splitCsv(line);
-  const auto column = [&](const std::string& name) {
-    for (size_t i = 0; i < header.size(); ++i) {
-      if (header[i] == name) return i;
-    }
-    throw std::runtime_error(cases_csv + ": no column " + name);
-  };
-  const size_t c_case = column("case"), c_strategy = column("strategy"), c_outcome = column("outcome");
-  const size_t c_min = column("min_alpha_total_deg");
+  CsvReader in(cases_csv, "cases file");
+  if (!in.next()) throw std::runtime_error("cannot read " + cases_csv + " (or it is empty)");
+  in.takeHeader();
+  const size_t c_case = in.columnOf("case"), c_strategy = in.columnOf("strategy"), c_outcome = in.columnOf("outcome");
+  const size_t c_min = in.columnOf("min_alpha_total_deg");
   std::vector<CaseMin> out;
-  while (std::getline(in, line)) {
-    const std::vector<std::string> f = splitCsv(line);
-    if (f.size() != header.size() || f[c_outcome] != "completed") continue;  // a torn tail, or a failed case
-    out.push_back(CaseMin{std::stol(f[c_case]), f[c_strategy], std::stod(f[c_min])});
+  while (in.next()) {
+    if (in.torn() || in.size() != in.header().size() || in.field(c_outcome) != "completed") continue;  // a torn tail, a failed case
+    out.push_back(CaseMin{static_cast<long>(in.integer(c_case, 0, std::numeric_limits<long>::max())), in.field(c_strategy),
+                          in.number(c_min)});
   }
   return out;
 }

@@ -2,11 +2,13 @@
 // The files of a campaign folder: cases.csv (one row per case and strategy, appended as each
 // finishes) and failures.csv (the cases that failed, with their diagnostic).
 #include <cstdint>
+#include <functional>
 #include <set>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "core/csv_reader.h"
 #include "mc/dispersion.h"
 #include "scene/scenario_spec.h"
 #include "sim/case_result.h"
@@ -38,13 +40,20 @@ std::string casesRow(long case_index, const std::string& strategy, std::uint64_t
                      const std::vector<std::string>& riser_labels, double wall_time_s, CaseColumns columns = {});
 std::string failureRow(long case_index, const std::string& strategy, std::uint64_t seed_key, const std::string& why);
 
-// The (case, strategy) pairs already in a cases.csv whose header is `header`; a torn last line is cut
-// off the file. Throws std::runtime_error if the header differs (another scene or other dispersions).
-std::set<std::pair<long, std::string>> finishedRows(const std::string& path, const std::string& header);
+// The (first, second) field pairs of the finished rows of an appended file whose header is `header`
+// (cases.csv: case and strategy; a sweep's runs.csv: point and case); a torn last line is cut off the
+// file. The first field must be an integer in [0, first_count); `check_row` may check more of each
+// row (a strategy name) and throw. Throws std::runtime_error if the header differs (another scene
+// or other dispersions), InputError at its file, line and column for a bad row.
+using RowCheck = std::function<void(const CsvReader&)>;
+std::set<std::pair<long, std::string>> finishedRows(const std::string& path, const std::string& header,
+                                                  long first_count, const RowCheck& check_row);
 
-// On resume, failures.csv keeps only the complete rows of cases already finished (`done`): a torn
-// tail is cut, and the failures of cases flown again are not kept twice. Written atomically.
-void keepFinishedFailures(const std::string& path, const std::set<std::pair<long, std::string>>& done);
+// On resume, a file of rows keyed as finishedRows() keys them (failures.csv, a sweep's contacts.csv)
+// keeps only the complete rows of what is finished (`done`): a torn tail is cut, and the rows of what
+// is flown again are not kept twice. Written atomically, with `header`; `what` names the file.
+void keepFinishedRows(const std::string& path, const std::string& header, const std::string& what,
+                      const std::set<std::pair<long, std::string>>& done);
 
 // The min total AoA of every completed row of a cases.csv, in file order.
 struct CaseMin {
@@ -53,8 +62,5 @@ struct CaseMin {
   double min_alpha_total_deg = 0;
 };
 std::vector<CaseMin> completedMins(const std::string& cases_csv);
-
-// Splits one CSV line (fields hold no commas or quotes except the quoted diagnostic, handled).
-std::vector<std::string> splitCsv(const std::string& line);
 
 }  // namespace chutesim::mc

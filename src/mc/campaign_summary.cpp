@@ -3,15 +3,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
+#include "core/csv_reader.h"
+#include "core/input_error.h"
 #include "core/json_string.h"
 #include "core/number_format.h"
+#include "core/quoted_input.h"
 #include "mc/campaign_files.h"
+#include "sdr/strategy_names.h"
 
 namespace chutesim::mc {
 namespace {
@@ -27,15 +31,6 @@ struct Row {
   double landing_vz = 0, landing_vh = 0, landing_x = 0, landing_y = 0;  // nan when not landed
 };
 
-int column(const std::vector<std::string>& header, const std::string& name) {
-  for (size_t i = 0; i < header.size(); ++i) {
-    if (header[i] == name) return static_cast<int>(i);
-  }
-  throw std::runtime_error("cases.csv has no column " + name);
-}
-
-std::string num(double v) { return std::isfinite(v) ? formatNumber(v) : "null"; }
-
 LandingPercentiles landingPercentiles(const std::vector<double>& values) {
   LandingPercentiles p;
   p.p1 = stats::percentile(values, 1.0);
@@ -48,55 +43,59 @@ LandingPercentiles landingPercentiles(const std::vector<double>& values) {
 }
 
 std::string percentilesJson(const LandingPercentiles& p) {
-  return "{\"1\": " + num(p.p1) + ", \"5\": " + num(p.p5) + ", \"50\": " + num(p.p50) + ", \"95\": " + num(p.p95) +
-         ", \"99\": " + num(p.p99) + ", \"max\": " + num(p.max) + "}";
+  return "{\"1\": " + jsonNumber(p.p1) + ", \"5\": " + jsonNumber(p.p5) + ", \"50\": " + jsonNumber(p.p50) +
+         ", \"95\": " + jsonNumber(p.p95) +
+         ", \"99\": " + jsonNumber(p.p99) + ", \"max\": " + jsonNumber(p.max) + "}";
 }
 
 }  // namespace
 
 CampaignSummary summarizeCases(const std::string& cases_csv) {
-  std::ifstream in(cases_csv, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + cases_csv);
-  std::string line;
-  std::getline(in, line);
-  const std::vector<std::string> header = splitCsv(line);
-  const int c_case = column(header, "case"), c_strategy = column(header, "strategy"), c_outcome = column(header, "outcome");
-  const int c_min = column(header, "min_alpha_total_deg"), c_apex = column(header, "apex_forward");
-  const int c_a = column(header, "alpha_at_bag_extraction_deg"), c_b = column(header, "beta_at_bag_extraction_deg");
-  const bool contact = std::find(header.begin(), header.end(), "riser_contact") != header.end();
-  const int c_contact = contact ? column(header, "riser_contact") : -1, c_zones = contact ? column(header, "contact_zones") : -1;
-  const int c_peak = contact ? column(header, "peak_contact_force_N") : -1, c_damage = contact ? column(header, "riser_damage_J") : -1;
-  const bool landing = std::find(header.begin(), header.end(), "landing_time_s") != header.end();
-  const int c_vz = landing ? column(header, "landing_vertical_speed_mps") : -1;
-  const int c_vh = landing ? column(header, "landing_horizontal_speed_mps") : -1;
-  const int c_x = landing ? column(header, "landing_x_m") : -1, c_y = landing ? column(header, "landing_y_m") : -1;
+  CsvReader in(cases_csv, "cases file");
+  if (!in.next()) throw std::runtime_error(cases_csv + " is empty");
+  in.takeHeader();
+  const size_t c_case = in.columnOf("case"), c_strategy = in.columnOf("strategy"), c_outcome = in.columnOf("outcome");
+  const size_t c_min = in.columnOf("min_alpha_total_deg"), c_apex = in.columnOf("apex_forward");
+  const size_t c_a = in.columnOf("alpha_at_bag_extraction_deg"), c_b = in.columnOf("beta_at_bag_extraction_deg");
+  const bool contact = in.hasColumn("riser_contact");
+  const size_t c_contact = contact ? in.columnOf("riser_contact") : 0, c_zones = contact ? in.columnOf("contact_zones") : 0;
+  const size_t c_peak = contact ? in.columnOf("peak_contact_force_N") : 0;
+  const size_t c_damage = contact ? in.columnOf("riser_damage_J") : 0;
+  const bool landing = in.hasColumn("landing_time_s");
+  const size_t c_vz = landing ? in.columnOf("landing_vertical_speed_mps") : 0;
+  const size_t c_vh = landing ? in.columnOf("landing_horizontal_speed_mps") : 0;
+  const size_t c_x = landing ? in.columnOf("landing_x_m") : 0, c_y = landing ? in.columnOf("landing_y_m") : 0;
   std::vector<std::string> order;                  // strategies in order of first appearance
   std::map<std::string, std::map<long, Row>> rows;  // strategy -> case -> row
   std::set<long> cases;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    const std::vector<std::string> f = splitCsv(line);
-    if (f.size() != header.size()) throw std::runtime_error(cases_csv + ": a row has " + std::to_string(f.size()) + " fields");
+  while (in.next()) {
+    if (in.line().empty()) continue;
+    if (in.size() != in.header().size()) {
+      throw InputError(fileLocation(cases_csv, static_cast<int>(in.lineNumber())),
+                       std::to_string(in.size()) + " fields, the header has " + std::to_string(in.header().size()));
+    }
     Row r;
-    r.case_index = std::stol(f[static_cast<size_t>(c_case)]);
-    r.completed = f[static_cast<size_t>(c_outcome)] == "completed";
-    r.apex_forward = f[static_cast<size_t>(c_apex)] == "1";
-    r.min_alpha_total = std::stod(f[static_cast<size_t>(c_min)]);
-    r.alpha_bag = std::stod(f[static_cast<size_t>(c_a)]);
-    r.beta_bag = std::stod(f[static_cast<size_t>(c_b)]);
+    r.case_index = static_cast<long>(in.integer(c_case, 0, std::numeric_limits<long>::max()));
+    r.completed = in.field(c_outcome) == "completed";
+    r.apex_forward = in.field(c_apex) == "1";
+    // A failed case leaves nan where it has no value.
+    r.min_alpha_total = in.number(c_min, NonFinite::kAllowed);
+    r.alpha_bag = in.number(c_a, NonFinite::kAllowed);
+    r.beta_bag = in.number(c_b, NonFinite::kAllowed);
     if (contact) {
-      r.contact = f[static_cast<size_t>(c_contact)] == "1";
-      r.zones = f[static_cast<size_t>(c_zones)];
-      r.peak_contact = std::stod(f[static_cast<size_t>(c_peak)]);
-      r.damage = std::stod(f[static_cast<size_t>(c_damage)]);
+      r.contact = in.field(c_contact) == "1";
+      r.zones = in.field(c_zones);
+      r.peak_contact = in.number(c_peak, NonFinite::kAllowed);
+      r.damage = in.number(c_damage, NonFinite::kAllowed);
     }
-    if (landing) {
-      r.landing_vz = std::stod(f[static_cast<size_t>(c_vz)]);
-      r.landing_vh = std::stod(f[static_cast<size_t>(c_vh)]);
-      r.landing_x = std::stod(f[static_cast<size_t>(c_x)]);
-      r.landing_y = std::stod(f[static_cast<size_t>(c_y)]);
+    if (landing) {  // nan when the case did not land
+      r.landing_vz = in.number(c_vz, NonFinite::kAllowed);
+      r.landing_vh = in.number(c_vh, NonFinite::kAllowed);
+      r.landing_x = in.number(c_x, NonFinite::kAllowed);
+      r.landing_y = in.number(c_y, NonFinite::kAllowed);
     }
-    const std::string& s = f[static_cast<size_t>(c_strategy)];
+    const std::string& s = in.field(c_strategy);
+    if (!sdr::isStrategyName(s)) throw InputError(in.at(c_strategy), "unknown strategy " + quotedInput(s));
     if (!rows.count(s)) order.push_back(s);
     rows[s][r.case_index] = r;
     cases.insert(r.case_index);
@@ -183,18 +182,19 @@ std::string summaryJson(const CampaignSummary& s) {
     const StrategySummary& t = s.strategies[i];
     j += "    {\"strategy\": \"" + t.strategy + "\", \"n\": " + std::to_string(t.n) + ", \"failed\": " +
          std::to_string(t.failed) + ", \"below_90_deg\": " + std::to_string(t.below_90) +
-         ", \"below_90_ci95\": [" + num(t.below_90_ci.lo) + ", " + num(t.below_90_ci.hi) + "]" +
-         ", \"min_alpha_total_pct_deg\": {\"0.135\": " + num(t.p0135) + ", \"1\": " + num(t.p1) + ", \"5\": " +
-         num(t.p5) + ", \"50\": " + num(t.p50) + "}" + ", \"alpha_at_bag_extraction_deg\": {\"mean\": " +
-         num(t.alpha_bag.mean) + ", \"std\": " + num(t.alpha_bag.stddev) + "}" +
-         ", \"beta_at_bag_extraction_deg\": {\"mean\": " + num(t.beta_bag.mean) + ", \"std\": " + num(t.beta_bag.stddev) +
+         ", \"below_90_ci95\": [" + jsonNumber(t.below_90_ci.lo) + ", " + jsonNumber(t.below_90_ci.hi) + "]" +
+         ", \"min_alpha_total_pct_deg\": {\"0.135\": " + jsonNumber(t.p0135) + ", \"1\": " + jsonNumber(t.p1) + ", \"5\": " +
+         jsonNumber(t.p5) + ", \"50\": " + jsonNumber(t.p50) + "}" + ", \"alpha_at_bag_extraction_deg\": {\"mean\": " +
+         jsonNumber(t.alpha_bag.mean) + ", \"std\": " + jsonNumber(t.alpha_bag.stddev) + "}" +
+         ", \"beta_at_bag_extraction_deg\": {\"mean\": " + jsonNumber(t.beta_bag.mean) +
+         ", \"std\": " + jsonNumber(t.beta_bag.stddev) +
          "}";
     if (t.has_contact) {
       std::string zones = "{";
       for (const auto& [z, n] : t.contact_zones) zones += (zones.size() > 1 ? ", " : "") + jsonQuoted(z) + ": " + std::to_string(n);
       j += ", \"riser_contact\": " + std::to_string(t.riser_contact) + ", \"contact_zones\": " + zones + "}" +
-           ", \"peak_contact_force_N\": " + num(t.peak_contact_force_N) + ", \"riser_damage_J\": {\"mean\": " +
-           num(t.riser_damage.mean) + ", \"max\": " + num(t.max_riser_damage_J) + "}";
+           ", \"peak_contact_force_N\": " + jsonNumber(t.peak_contact_force_N) + ", \"riser_damage_J\": {\"mean\": " +
+           jsonNumber(t.riser_damage.mean) + ", \"max\": " + jsonNumber(t.max_riser_damage_J) + "}";
     }
     if (t.has_landing) {
       const stats::MeanCovariance2& c = t.landing_point_m;
@@ -202,9 +202,10 @@ std::string summaryJson(const CampaignSummary& s) {
       j += ", \"landing\": {\"landed\": " + std::to_string(t.landed) +
            ", \"vertical_speed_mps\": " + percentilesJson(t.vertical_speed_mps) +
            ", \"horizontal_speed_mps\": " + percentilesJson(t.horizontal_speed_mps) + ", \"mean_m\": [" +
-           num(c.mean_x) + ", " + num(c.mean_y) + "], \"covariance_m2\": [[" + num(c.xx) + ", " + num(c.xy) + "], [" +
-           num(c.xy) + ", " + num(c.yy) + "]], \"ellipse_3sigma\": {\"semi_major_m\": " + num(e.semi_major) +
-           ", \"semi_minor_m\": " + num(e.semi_minor) + ", \"orientation_deg\": " + num(e.orientation_deg) + "}}";
+           jsonNumber(c.mean_x) + ", " + jsonNumber(c.mean_y) + "], \"covariance_m2\": [[" + jsonNumber(c.xx) + ", " +
+           jsonNumber(c.xy) + "], [" + jsonNumber(c.xy) + ", " + jsonNumber(c.yy) +
+           "]], \"ellipse_3sigma\": {\"semi_major_m\": " + jsonNumber(e.semi_major) + ", \"semi_minor_m\": " +
+           jsonNumber(e.semi_minor) + ", \"orientation_deg\": " + jsonNumber(e.orientation_deg) + "}}";
     }
     j += std::string("}") + (i + 1 < s.strategies.size() ? ",\n" : "\n");
   }
@@ -212,7 +213,7 @@ std::string summaryJson(const CampaignSummary& s) {
   for (size_t i = 0; i < s.pairs.size(); ++i) {
     const PairedTest& p = s.pairs[i];
     j += "    {\"a\": \"" + p.a + "\", \"b\": \"" + p.b + "\", \"only_a_apex_forward\": " + std::to_string(p.only_a) +
-         ", \"only_b_apex_forward\": " + std::to_string(p.only_b) + ", \"p_exact\": " + num(p.p) + "}" +
+         ", \"only_b_apex_forward\": " + std::to_string(p.only_b) + ", \"p_exact\": " + jsonNumber(p.p) + "}" +
          (i + 1 < s.pairs.size() ? ",\n" : "\n");
   }
   return j + "  ]\n}\n";

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <set>
@@ -12,14 +13,18 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/input_error.h"
+#include "core/json_file.h"
 #include "core/json_string.h"
 #include "core/number_format.h"
 #include "core/output_file.h"
 #include "core/units.h"
 #include "mc/campaign.h"
 #include "mc/campaign_files.h"
+#include "mc/campaign_manifest.h"
 #include "mc/dispersion.h"
 #include "mc/worker_pool.h"
+#include "scene/scene_digest.h"
 #include "sim/model.h"
 #include "sim/simulation.h"
 #include "sim/surface_map.h"
@@ -52,13 +57,19 @@ std::string joined(const std::vector<std::string>& items, char sep) {
   return out;
 }
 
-// The sweep as stress.json holds it; a resume must find the same text.
+// The sweep as stress.json holds it. As a campaign's, its identity is content (mc/campaign_manifest.h):
+// the digests of the scene and the files it reads, the program, the grid, the cases and the seed; a
+// resume must find all but the scene's path the same.
 std::string manifestJson(const ScenarioSpec& nominal, const StressOptions& o, const Model& model) {
-  std::string j = "{\n  \"scene\": " + jsonQuoted(fs::absolute(nominal.path).lexically_normal().string()) + ",\n";
+  std::string j = "{\n  \"program\": " + jsonQuoted(programVersion()) + ",\n";
+  j += "  \"scene\": " + jsonQuoted(fs::absolute(nominal.path).lexically_normal().string()) + ",\n  \"inputs\": {";
+  const auto inputs = sceneInputDigests(nominal);
+  for (size_t i = 0; i < inputs.size(); ++i) j += (i ? ", " : "") + jsonQuoted(inputs[i].first) + ": " + jsonQuoted(inputs[i].second);
+  j += "},\n";
   j += "  \"event\": " + jsonQuoted(o.event) + ",\n  \"grid\": [";
   for (size_t a = 0; a < o.grid.size(); ++a) {
     j += std::string(a ? ", " : "") + "{\"name\": " + jsonQuoted(o.grid[a].name) + ", \"values\": [";
-    for (size_t v = 0; v < o.grid[a].values.size(); ++v) j += (v ? ", " : "") + formatNumber(o.grid[a].values[v]);
+    for (size_t v = 0; v < o.grid[a].values.size(); ++v) j += (v ? ", " : "") + jsonNumber(o.grid[a].values[v]);
     j += "]}";
   }
   j += "],\n  \"cases_per_point\": " + std::to_string(o.cases_per_point) + ",\n  \"seed\": " + std::to_string(o.seed) + ",\n";
@@ -70,20 +81,37 @@ std::string manifestJson(const ScenarioSpec& nominal, const StressOptions& o, co
   }
   j += "  \"risers\": [" + joined(risers, ',') + "],\n";
   const SurfaceMap map = surfaceMap(model);
-  j += "  \"surface\": {\"meridian_max_m\": " + formatNumber(map.meridian_max_m) + ",\n    \"bands\": [";
+  j += "  \"surface\": {\"meridian_max_m\": " + jsonNumber(map.meridian_max_m) + ",\n    \"bands\": [";
   for (size_t b = 0; b < map.bands.size(); ++b) {
     j += std::string(b ? ", " : "") + "{\"zone\": " + jsonQuoted(map.bands[b].zone) + ", \"from_m\": " +
-         formatNumber(map.bands[b].from_m) + ", \"to_m\": " + formatNumber(map.bands[b].to_m) + "}";
+         jsonNumber(map.bands[b].from_m) + ", \"to_m\": " + jsonNumber(map.bands[b].to_m) + "}";
   }
   j += "],\n    \"features\": [";
   for (size_t f = 0; f < map.features.size(); ++f) {
     const SurfaceMap::Feature& x = map.features[f];
     j += std::string(f ? ", " : "") + "{\"zone\": " + jsonQuoted(x.zone) + ", \"azimuth_deg\": " +
-         formatNumber(x.centre.azimuth_deg) + ", \"meridian_m\": " + formatNumber(x.centre.meridian_m) +
-         ", \"half_width_deg\": " + formatNumber(x.half_width_deg) + ", \"half_height_m\": " + formatNumber(x.half_height_m) + "}";
+         jsonNumber(x.centre.azimuth_deg) + ", \"meridian_m\": " + jsonNumber(x.centre.meridian_m) +
+         ", \"half_width_deg\": " + jsonNumber(x.half_width_deg) + ", \"half_height_m\": " + jsonNumber(x.half_height_m) + "}";
   }
   j += "]}\n}\n";
   return j;
+}
+
+// "" when two stress.json objects are of one sweep, else the first key that differs: the scene's
+// path may (the same scene from another folder), nothing else may.
+std::string sweepDifference(const Json& held, const Json& wanted) {
+  for (const auto& [key, value] : wanted.items()) {
+    if (key == "scene") continue;
+    if (!held.contains(key)) return "it has no \"" + key + "\"";
+    if (held[key] == value) continue;
+    if (key == "inputs") {
+      for (const auto& [what, digest] : value.items()) {
+        if (!held[key].contains(what) || held[key][what] != digest) return "the content of the " + what + " differs";
+      }
+    }
+    return "its \"" + key + "\" differs";
+  }
+  return held.size() == wanted.size() ? "" : "it holds keys this sweep has not";
 }
 
 std::string runsHeader(const StressOptions& o) {
@@ -141,25 +169,6 @@ ImposeSpec imposed(const ScenarioSpec& scene, const StressOptions& o, const std:
   return s;
 }
 
-// Keeps the contacts.csv rows of finished runs only (a kill between a run's contacts and its row in
-// runs.csv would otherwise leave them twice after the resume).
-void keepFinishedContacts(const std::string& path, const std::set<std::pair<long, std::string>>& done) {
-  std::ifstream in(path, std::ios::binary);
-  std::string line, kept;
-  bool first = true;
-  while (std::getline(in, line)) {
-    if (first) {
-      kept += line + "\n";
-      first = false;
-      continue;
-    }
-    const std::vector<std::string> f = splitCsv(line);
-    if (f.size() >= 2 && done.count({std::stol(f[0]), f[1]})) kept += line + "\n";
-  }
-  in.close();
-  writeAtomically(path, first ? std::string(kContactsHeader) + "\n" : kept);
-}
-
 // grid.csv from runs.csv: per point, its cases, failures, cases with contact, the largest peak
 // contact force and total damage over its cases, and the zones touched.
 void writeGridCsv(const StressOptions& o, const std::string& runs_path, const std::string& grid_path) {
@@ -168,34 +177,35 @@ void writeGridCsv(const StressOptions& o, const std::string& runs_path, const st
     double peak = 0, damage = 0;
     std::vector<std::string> zones;
   };
-  std::map<long, Point> points;
-  std::ifstream in(runs_path, std::ios::binary);
-  std::string line;
-  std::getline(in, line);
+  const long point_count = gridPointCount(o.grid);
+  std::vector<Point> points(static_cast<size_t>(point_count));  // sized by the options, not the file
+  CsvReader in(runs_path, "runs file");
+  in.next();
+  in.takeHeader();
   const size_t k = 2 + o.grid.size();  // first result column
-  while (std::getline(in, line)) {
-    const std::vector<std::string> f = splitCsv(line);
-    if (f.size() < k + 6) continue;
-    Point& p = points[std::stol(f[0])];
+  while (in.next()) {
+    if (in.torn()) break;
+    if (in.size() < k + 6) throw InputError(in.at(in.size()), "a row of " + std::to_string(in.size()) + " fields");
+    Point& p = points[static_cast<size_t>(in.integer(0, 0, point_count - 1))];
     ++p.cases;
-    if (f[k] == "numeric_fault") {
+    if (in.field(k) == "numeric_fault") {
       ++p.failed;
       continue;
     }
-    if (f[k + 2] == "1") ++p.contact;
-    std::stringstream zones(f[k + 3]);
+    if (in.field(k + 2) == "1") ++p.contact;
+    std::stringstream zones(in.field(k + 3));
     for (std::string z; std::getline(zones, z, ';');) {
       if (!z.empty() && std::find(p.zones.begin(), p.zones.end(), z) == p.zones.end()) p.zones.push_back(z);
     }
-    p.peak = std::max(p.peak, std::stod(f[k + 4]));
-    p.damage = std::max(p.damage, std::stod(f[k + 5]));
+    p.peak = std::max(p.peak, in.number(k + 4));
+    p.damage = std::max(p.damage, in.number(k + 5));
   }
   std::ostringstream out;
   out << "point";
   for (const GridAxis& a : o.grid) out << ',' << a.name;
   out << ",cases,failed_cases,contact_cases,peak_contact_force_N,riser_damage_J,contact_zones\n";
   for (long i = 0; i < gridPointCount(o.grid); ++i) {
-    const Point& p = points[i];
+    const Point& p = points[static_cast<size_t>(i)];
     out << i;
     for (double v : gridPoint(o.grid, i)) out << ',' << formatNumber(v);
     const bool all_failed = p.cases > 0 && p.failed == p.cases;
@@ -283,11 +293,11 @@ StressReport runStress(const ScenarioSpec& nominal, const StressOptions& o, cons
   const std::string header = runsHeader(o);
   std::set<std::pair<long, std::string>> done;
   if (o.resume && fs::exists(runs_path)) {
-    std::ifstream in(manifest_path, std::ios::binary);
-    const std::string old((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (old != manifest) throw std::runtime_error("--resume: " + o.out_dir + " holds another sweep (stress.json differs)");
-    done = finishedRows(runs_path, header);
-    keepFinishedContacts(contacts_path, done);
+    const std::string differs = sweepDifference(readJsonFile(manifest_path, "sweep file"), parseJsonText(manifest, manifest_path));
+    if (!differs.empty()) throw std::runtime_error("--resume: " + o.out_dir + " holds another sweep (" + differs + ")");
+    done = finishedRows(runs_path, header, report.points, [&o](const CsvReader& row) { row.integer(1, 0, o.cases_per_point - 1); });
+    // A kill between a run's contacts and its row in runs.csv would otherwise leave them twice.
+    keepFinishedRows(contacts_path, kContactsHeader, "contacts file", done);
     report.runs_resumed = static_cast<long>(done.size());
   } else {
     writeAtomically(manifest_path, manifest);

@@ -4,6 +4,7 @@
 #include "scene/include_merge.h"
 #include "scene/scenario_builder.h"
 #include "scene/scenario_validation.h"
+#include "scene/scene_digest.h"
 
 namespace chutesim {
 namespace {
@@ -12,6 +13,7 @@ ScenarioSpec readMerged(const XmlNode& scene, const std::string& path) {
   checkGrammar(scene);
   BuiltScenario built = buildScenario(scene, path);
   validateScenario(built);
+  built.spec.resolved_sha256 = resolvedSceneDigest(scene);
   return std::move(built.spec);
 }
 

@@ -170,6 +170,9 @@ struct ImposeSpec {
 
 struct ScenarioSpec {
   std::string path;  // the top scene file
+  // SHA-256 of the scene after includes and overrides are merged (scene/scene_digest.h): what it
+  // says, not where it was written, so the same scene from another folder has the same digest.
+  std::string resolved_sha256;
   std::string title;
   VehicleSpec vehicle;
   std::vector<ParachuteSpec> parachutes;

@@ -16,8 +16,8 @@ namespace chutesim {
 namespace {
 
 
-// A JSON number; JSON has no NaN or infinity, so those become null.
-std::string num(double v) { return std::isfinite(v) ? formatNumber(v) : "null"; }
+// A JSON number, by the one rule of core/json_string.h (NaN and infinities are null).
+std::string (&num)(double) = jsonNumber;
 
 std::string csvField(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;

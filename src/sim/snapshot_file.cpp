@@ -5,6 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "core/checked_number.h"
 #include "core/input_error.h"
 #include "core/number_format.h"
 
@@ -155,12 +156,7 @@ std::vector<render::Snapshot> readSnapshots(const std::string& path) {
     }
     size_t k = 0;
     const auto number = [&](const std::string& t, size_t column) {
-      double v = 0;
-      const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
-      if (r.ec != std::errc() || r.ptr != t.data() + t.size() || !std::isfinite(v)) {
-        throw InputError(SourceLoc{path, line_no, ""}, "column " + head[column] + ": not a finite number: '" + t + "'");
-      }
-      return v;
+      return checkedNumber(t, SourceLoc{path, line_no, head[column]});
     };
     const auto num = [&]() {
       ++k;

@@ -17,17 +17,10 @@ import subprocess
 import sys
 import time
 
+from harness import Checks
+
 chutesim, source, work, shim = sys.argv[1], os.path.abspath(sys.argv[2]), sys.argv[3], sys.argv[4]
-# The work folder is this test's own: cleared first, since output folders are never reused silently.
-shutil.rmtree(work, ignore_errors=True)
-os.makedirs(work)
-failures = []
-
-
-def check(condition, what):
-    print(("ok   " if condition else "FAIL ") + what)
-    if not condition:
-        failures.append(what)
+check = Checks(work)  # the work folder is this test's own: cleared first
 
 
 def fresh(name):
@@ -93,7 +86,6 @@ def rows(folder):
     return sorted((row[:wall] + row[wall + 1:] for row in body), key=lambda row: (int(row[0]), row[1]))
 
 
-os.makedirs(work, exist_ok=True)
 
 # --- run: the disk fills during the time history, and at the very end (summary.json).
 nominal = os.path.join(source, "scenes", "nominal.xml")
@@ -187,8 +179,16 @@ def holder_line():
             return f.read()
     except FileNotFoundError:
         return ""
-while f"pid {first.pid}," not in holder_line() and first.poll() is None:
-    time.sleep(0.01)  # polling a condition, not waiting a time: the lock file names the holder
+def wait_for_holder(process):
+    """Polls a condition, not a time: the lock file names the holder. The bound only ends a wait for
+    a lock that is never taken (a build without locks), far beyond any machine's start-up."""
+    give_up = time.monotonic() + 600
+    while f"pid {process.pid}," not in holder_line() and process.poll() is None and time.monotonic() < give_up:
+        time.sleep(0.01)
+    return f"pid {process.pid}," in holder_line()
+
+
+check(wait_for_holder(first), "the first mc holds the folder's lock, naming itself")
 for args, verb in [(["mc", campaign, "--cases", "6", "--strategies", "time", "--out", held], "mc"),
                    (["mc", campaign, "--cases", "6", "--strategies", "time", "--out", held, "--resume"], "mc"),
                    ([*sweep, "--out", held], "stress"),
@@ -200,8 +200,7 @@ first.kill()
 first.wait()
 second = subprocess.Popen([chutesim, "mc", campaign, "--cases", "100000", "--strategies", "time", "--threads", "1",
                            "--out", held, "--resume"], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-while f"pid {second.pid}," not in holder_line() and second.poll() is None:
-    time.sleep(0.01)
+wait_for_holder(second)
 check(second.poll() is None and f"pid {second.pid}," in holder_line(),
       "after kill -9 the folder is free again: a resume takes the lock")
 second.kill()
@@ -239,7 +238,8 @@ check(r.returncode == 2 and "already holds outputs" in r.stderr, f"merge into a 
 def crafted(name, edit_cases=None):
     d = fresh(name)
     shutil.copytree(reference_dir, d)
-    os.remove(os.path.join(d, ".chutesim.lock"))
+    if os.path.exists(os.path.join(d, ".chutesim.lock")):
+        os.remove(os.path.join(d, ".chutesim.lock"))
     if edit_cases:
         path = os.path.join(d, "cases.csv")
         with open(path) as f:
@@ -268,7 +268,4 @@ p = subprocess.run([plot_python, os.path.join(source, "tools", "plot_campaign.py
 check(p.returncode != 0 and "unknown strategy '../evil'" in p.stderr and not os.path.exists(os.path.join(work, "evil.png")),
       f"the plot script refuses it too: {p.stderr.strip()[-140:]}")
 
-if failures:
-    print(f"{len(failures)} check(s) failed")
-    sys.exit(1)
-print("all write-fault checks passed")
+check.finish("write-fault")
