@@ -59,7 +59,10 @@ chutesim_module(sdr     PUBLIC_DEPS chutesim_core)
 target_compile_options(chutesim_sdr PRIVATE -fno-math-errno)
 chutesim_module(nav     PUBLIC_DEPS chutesim_core chutesim_aero chutesim_sdr)
 chutesim_module(mc      PUBLIC_DEPS chutesim_core chutesim_scene chutesim_aero chutesim_sim)
-chutesim_module(sim     PUBLIC_DEPS chutesim_core chutesim_aero chutesim_scene chutesim_sdr chutesim_nav PRIVATE_DEPS chutesim_physics)
+# A run's snapshots for drawing (header only): the executive fills them, the renderer reads them.
+chutesim_module(snapshot PUBLIC_DEPS chutesim_core)
+chutesim_module(sim     PUBLIC_DEPS chutesim_core chutesim_aero chutesim_scene chutesim_sdr chutesim_nav chutesim_snapshot
+                        PRIVATE_DEPS chutesim_physics)
 # The renderer (render/, DESIGN.md): OSMesa, FreeType and libpng. It sees snapshots, never Bullet.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
@@ -67,11 +70,8 @@ pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/render/*.cpp)
 add_library(chutesim_render STATIC ${RENDER_SOURCES})
 target_include_directories(chutesim_render PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(chutesim_render PUBLIC chutesim_core PRIVATE chutesim_scene PkgConfig::OSMESA PkgConfig::FREETYPE PkgConfig::PNG)
+target_link_libraries(chutesim_render PUBLIC chutesim_core chutesim_snapshot PRIVATE chutesim_scene PkgConfig::OSMESA PkgConfig::FREETYPE PkgConfig::PNG)
 target_compile_definitions(chutesim_render PRIVATE GL_GLEXT_PROTOTYPES)
-# The executive records the renderer's snapshots (render/snapshot.h, header only): sim sees render's
-# input type, never its GL.
-target_include_directories(chutesim_sim PUBLIC ${PROJECT_SOURCE_DIR})
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(chutesim ${CLI_SOURCES})

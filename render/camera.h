@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "core/vec.h"
-#include "render/snapshot.h"
+#include "snapshot/snapshot.h"
 
 namespace chutesim::render {
 

@@ -2,7 +2,7 @@
 // Where and how big a canopy is drawn, from its snapshot and its riser: a pure function, shared by
 // the scene renderer and the wide camera (which frames what is drawn).
 #include "core/vec.h"
-#include "render/snapshot.h"
+#include "snapshot/snapshot.h"
 
 namespace chutesim::render {
 

@@ -6,7 +6,8 @@
 #include <memory>
 #include <string>
 
-#include "render/snapshot.h"
+#include "render/run_label.h"
+#include "snapshot/snapshot.h"
 
 namespace chutesim::render {
 

@@ -16,7 +16,8 @@
 #include "render/camera.h"
 #include "render/font_atlas.h"
 #include "render/image.h"
-#include "render/snapshot.h"
+#include "render/run_label.h"
+#include "snapshot/snapshot.h"
 
 namespace chutesim::render {
 

@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "core/vec.h"
-#include "render/snapshot.h"
+#include "snapshot/snapshot.h"
 
 namespace chutesim::render {
 

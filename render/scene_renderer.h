@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "render/camera.h"
-#include "render/snapshot.h"
+#include "snapshot/snapshot.h"
 #include "scene/mesh_asset.h"
 
 namespace chutesim::render {

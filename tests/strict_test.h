@@ -31,10 +31,13 @@ void setFpTraps(int mask);
 
 template <class F>
 void withoutFpTraps(F&& f) {
-  const int saved = enabledFpTraps();
+  // The traps come back however f ends, a thrown exception (CHECK_THROWS) included.
+  struct Restore {
+    int saved;
+    ~Restore() { setFpTraps(saved); }
+  } restore{enabledFpTraps()};
   setFpTraps(0);
   f();
-  setFpTraps(saved);
 }
 
 }  // namespace chutesim::test

@@ -29,6 +29,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/splitmix64.h"
+
 namespace chutesim {
 namespace {
 
@@ -74,15 +76,6 @@ double momentIntegral(int n, double x) {
   const double e = std::exp(-2.0 * x);
   if (n == 1) return (1.0 - e * (1.0 + 2.0 * x)) / 4.0;
   return (1.0 - e * (1.0 + 2.0 * x + 2.0 * x * x)) / 4.0;
-}
-
-// SplitMix64 step: advance the Weyl sequence, then the variant-13 finaliser.
-std::uint64_t splitMix64(std::uint64_t& state) {
-  state += 0x9E3779B97F4A7C15ULL;
-  std::uint64_t z = state;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
 }
 
 }  // namespace
@@ -148,8 +141,8 @@ double DrydenTurbulence::normal() {
   double v = 0.0;
   double s = 0.0;
   do {
-    u = 2.0 * static_cast<double>(splitMix64(m_rng) >> 11) * kTwoPow53Inv - 1.0;
-    v = 2.0 * static_cast<double>(splitMix64(m_rng) >> 11) * kTwoPow53Inv - 1.0;
+    u = 2.0 * static_cast<double>(splitMix64Next(m_rng) >> 11) * kTwoPow53Inv - 1.0;
+    v = 2.0 * static_cast<double>(splitMix64Next(m_rng) >> 11) * kTwoPow53Inv - 1.0;
     s = u * u + v * v;
   } while (s >= 1.0 || s == 0.0);
   const double factor = std::sqrt(-2.0 * std::log(s) / s);

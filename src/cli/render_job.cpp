@@ -128,7 +128,7 @@ VideoReport renderVideo(const std::vector<RecordedRun>& runs, const VideoJob& jo
     auto start = std::chrono::steady_clock::now();
     renderer.beginFrame();
     for (int i = 0; i < n; ++i) {
-      const std::vector<render::Snapshot>& s = runs[static_cast<size_t>(i)].snapshots;
+      const std::vector<Snapshot>& s = runs[static_cast<size_t>(i)].snapshots;
       size_t& j = at[static_cast<size_t>(i)];
       while (j + 1 < s.size() && s[j + 1].t_s <= t + 1e-9) ++j;
       renderer.drawView(s[j], runs[static_cast<size_t>(i)].label, camera, n == 1 ? renderer.fullFrame() : renderer.half(i));

@@ -6,13 +6,14 @@
 #include <string>
 #include <vector>
 
-#include "render/snapshot.h"
+#include "render/run_label.h"
+#include "snapshot/snapshot.h"
 #include "sim/model.h"
 
 namespace chutesim::cli {
 
 struct RecordedRun {
-  std::vector<render::Snapshot> snapshots;  // in time order
+  std::vector<Snapshot> snapshots;  // in time order
   render::RunLabel label;
 };
 

@@ -84,7 +84,7 @@ int benchStress(const std::string& path, int repeats) {
   ScenarioSpec two_point = scene;
   for (ParachuteSpec& p : two_point.parachutes) p.riser.line.reset();
   const Model lines = buildModel(scene);
-  if (!lines.capsule_contact) throw UsageError{"--stress " + path + ": no riser is a <line>"};
+  if (!lines.hasRiserLines()) throw UsageError{"--stress " + path + ": no riser is a <line>"};
   const BenchReport with = benchmarkScene(lines, repeats);
   const BenchReport without = benchmarkScene(buildModel(two_point), repeats);
   char line[900];

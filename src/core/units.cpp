@@ -2,6 +2,8 @@
 
 #include <array>
 
+#include "core/math_constants.h"
+
 namespace chutesim {
 namespace {
 
@@ -16,7 +18,7 @@ constexpr double kFt = 0.3048;
 constexpr double kLbm = 0.45359237;
 constexpr double kLbf = 4.4482216152605;
 constexpr double kSlug = kLbf / kFt;  // lbf s^2 / ft
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = kPi / 180.0;
 
 constexpr std::array kUnits = {
     UnitRow{"1", Dimension::kNone, 1.0},
@@ -60,7 +62,7 @@ constexpr std::array kUnits = {
     UnitRow{"g0", Dimension::kAcceleration, 9.80665},
     UnitRow{"rad/s", Dimension::kAngularRate, 1.0},
     UnitRow{"deg/s", Dimension::kAngularRate, kDeg},
-    UnitRow{"rpm", Dimension::kAngularRate, 2.0 * 3.14159265358979323846 / 60.0},
+    UnitRow{"rpm", Dimension::kAngularRate, 2.0 * kPi / 60.0},
     UnitRow{"kg*m^2", Dimension::kInertia, 1.0},
     UnitRow{"slug*ft^2", Dimension::kInertia, kSlug * kFt * kFt},
     UnitRow{"N/m", Dimension::kStiffness, 1.0},

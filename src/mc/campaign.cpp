@@ -15,6 +15,7 @@
 #include "core/number_format.h"
 #include "core/output_file.h"
 #include "core/quoted_input.h"
+#include "core/splitmix64.h"
 #include "mc/campaign_files.h"
 #include "mc/campaign_manifest.h"
 #include "mc/dispersion.h"
@@ -28,10 +29,7 @@ namespace chutesim::mc {
 
 std::uint64_t caseSeed(std::uint64_t seed, std::uint64_t case_index) {
   // splitmix64 finaliser of a combination: distinct, well-mixed seeds per case.
-  std::uint64_t z = seed * 0x9E3779B97F4A7C15ULL + case_index + 0x632BE59BD9B4E019ULL;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
+  return splitMix64Finalise(seed * kSplitMix64Gamma + case_index + 0x632BE59BD9B4E019ULL);
 }
 
 namespace {

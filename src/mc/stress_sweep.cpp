@@ -278,7 +278,7 @@ StressReport runStress(const ScenarioSpec& nominal, const StressOptions& o, cons
   if (o.cases_per_point < 1) throw std::invalid_argument("stress: --cases must be at least 1");
   if (gridPointCount(o.grid) > kMaxGridPoints / o.cases_per_point) throw std::invalid_argument("stress: more than " + std::to_string(kMaxGridPoints) + " runs");
   const Model nominal_model = buildModel(nominal);
-  if (!nominal_model.capsule_contact) {
+  if (!nominal_model.hasRiserLines()) {
     throw std::invalid_argument(nominal.path + ": no riser is a <line>: nothing can touch the capsule (see scenes/stress/)");
   }
   StressReport report;

@@ -54,7 +54,9 @@ std::vector<AttributeRule> xyz(Dimension d, std::string_view what) {
   return {quantity("x", d, what).req(), quantity("y", d, what).req(), quantity("z", d, what).req()};
 }
 
-std::string formatNumber(double v) {
+// A range's bound for the grammar's text (help and scenes/README.md): 6 significant digits, which
+// reads better there than core's round-trip formatNumber.
+std::string formatBound(double v) {
   std::ostringstream out;
   out.precision(6);
   out << v;
@@ -401,11 +403,11 @@ std::string AttributeRule::rangeText(double scale, std::string_view unit) const 
   const bool lo = std::isfinite(min);
   const bool hi = std::isfinite(max);
   if (lo && hi) {
-    return std::string("in ") + (min_open ? "(" : "[") + formatNumber(min * scale) + ", " +
-           formatNumber(max * scale) + (max_open ? ")" : "]") + suffix;
+    return std::string("in ") + (min_open ? "(" : "[") + formatBound(min * scale) + ", " +
+           formatBound(max * scale) + (max_open ? ")" : "]") + suffix;
   }
-  if (lo) return std::string(min_open ? "> " : ">= ") + formatNumber(min * scale) + suffix;
-  if (hi) return std::string(max_open ? "< " : "<= ") + formatNumber(max * scale) + suffix;
+  if (lo) return std::string(min_open ? "> " : ">= ") + formatBound(min * scale) + suffix;
+  if (hi) return std::string(max_open ? "< " : "<= ") + formatBound(max * scale) + suffix;
   return "any value";
 }
 

@@ -5,6 +5,8 @@
 // Flight-software rules apply: no allocation, no exceptions, no I/O.
 #include <cmath>
 
+#include "core/math_constants.h"
+
 namespace chutesim::sdr {
 
 struct EnergyParams {
@@ -12,15 +14,14 @@ struct EnergyParams {
   double reference_length_m = 5.03;    // c
   double cm_alpha_per_rad = -0.111;    // slope of Cm about the CG at trim (paper II.A)
   double cn_beta_per_rad = -0.107;     // slope of Cn about the CG at trim (paper II.A)
-  double alpha_trim_rad = 165.0 * 3.14159265358979323846 / 180.0;
-  double beta_trim_rad = 0.295 * 3.14159265358979323846 / 180.0;
+  double alpha_trim_rad = 165.0 * kPi / 180.0;
+  double beta_trim_rad = 0.295 * kPi / 180.0;
   double iyy_kgm2 = 21000.0;
   double izz_kgm2 = 20500.0;
 };
 
 // Angle difference wrapped to (-pi, pi], so that alpha = 350 deg is 175 deg from trim, not 185.
 inline double angleFromTrim(double angle_rad, double trim_rad) {
-  constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
   double d = angle_rad - trim_rad;
   // Inside (-pi, pi] already (the usual case): no division.
   if (d > -0.5 * kTwoPi && d <= 0.5 * kTwoPi) return d;

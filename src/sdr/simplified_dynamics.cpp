@@ -7,11 +7,10 @@
 #include <cmath>
 #include <limits>
 
+#include "core/math_constants.h"
+
 namespace chutesim::sdr {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kTwoPi = 2.0 * kPi;
 
 // The kinematics of eq. 5 divide by cos(beta) through tan(beta): the Euler sequence of eq. 2 is
 // singular at beta = +-90 deg. The dynamics evaluate every function of beta at beta clamped to

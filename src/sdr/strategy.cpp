@@ -4,11 +4,11 @@
 
 #include <cmath>
 
+#include "core/math_constants.h"
+
 namespace chutesim::sdr {
 namespace {
 
-constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
-constexpr double kHalfPi = 0.5 * 3.14159265358979323846;
 constexpr double kMaxRate_radps = 20.0;   // no parachute ride spins faster; beyond it the nav is broken
 constexpr double kMaxQbar_Pa = 1.0e6;     // far above any subsonic drogue ride
 constexpr double kMaxSpeed_mps = 2000.0;  // far above any drogue deploy speed

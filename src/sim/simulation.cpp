@@ -7,6 +7,7 @@
 
 #include "aero/dryden_turbulence.h"
 #include "core/air_angles.h"
+#include "core/splitmix64.h"
 #include "physics/physics_world.h"
 #include "physics/snatch_timing.h"
 #include "sim/canopy.h"
@@ -21,10 +22,7 @@ long long ticksFor(double seconds, double h) { return std::llround(seconds / h);
 // A stream seed per component, derived from the case seed (DESIGN.md convention 7): the
 // splitmix64 finaliser of seed ^ a fixed tag.
 std::uint64_t componentSeed(std::uint64_t seed, std::uint64_t tag) {
-  std::uint64_t z = seed ^ (tag * 0x9E3779B97F4A7C15ULL);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
+  return splitMix64Finalise(seed ^ (tag * kSplitMix64Gamma));
 }
 constexpr std::uint64_t kTurbulenceTag = 1;
 
@@ -449,10 +447,6 @@ void Simulation::runSequence() {
   if (m_tick == m_release_tick) releaseDrogues();
 }
 
-// The flight software's frame (DESIGN.md convention 5: an integer rate group). It opens the release
-// window (below its altitude, no earlier than its time after mortar fire), closes it, and asks the
-// strategy, through navigation, whether to release. An imposed release time (the oracle) replaces
-// the strategy and acts at physics-tick resolution.
 // The window's opening rule on a flight-software tick: below its altitude, no earlier than its time
 // after mortar fire. The window opens on the first such frame once the flight software runs; a ride
 // branches at the first such tick, which is never later.
@@ -462,6 +456,10 @@ bool Simulation::windowOpeningDue() const {
          m_sample.altitude() < window.open_altitude_m && time() - m_drogue_mortar_time_s >= window.open_min_time_s;
 }
 
+// The flight software's frame (DESIGN.md convention 5: an integer rate group). It opens the release
+// window (below its altitude, no earlier than its time after mortar fire), closes it, and asks the
+// strategy, through navigation, whether to release. An imposed release time (the oracle) replaces
+// the strategy and acts at physics-tick resolution.
 void Simulation::runFlightSoftware() {
   const WindowSpec& window = m_model.scene.sequence.window;
   const bool frame = m_sdr_running && m_tick % m_sdr_ticks == 0;
@@ -551,7 +549,7 @@ void Simulation::applyForces() {
   const double t = time();
   m_gust = m_turbulence->step(m_h, m_sample.airspeed_mps);
   // Riser lines' nodes see the air at the capsule (they span tens of metres: the same air).
-  if (m_model.capsule_contact) m_world->setAir(m_sample.density_kgpm3, m_sample.wind_mean_mps + m_gust);
+  if (m_model.hasRiserLines()) m_world->setAir(m_sample.density_kgpm3, m_sample.wind_mean_mps + m_gust);
   // Capsule: table aerodynamics about the CG, from the air-relative velocity (eq. 7 in full).
   {
     // The capsule has not moved since it was sampled (a mortar's impulse changes only its
@@ -702,7 +700,7 @@ void Simulation::record() {
 
 // The renderer's view of this tick: what the truth model holds, in plain numbers.
 void Simulation::recordSnapshot() {
-  render::Snapshot& s = m_snapshot;
+  Snapshot& s = m_snapshot;
   const CapsuleSample& c = m_sample;
   s.t_s = c.t_s;
   s.phase = std::string(phaseName(m_phase));
@@ -720,11 +718,11 @@ void Simulation::recordSnapshot() {
   for (size_t i = 0; i < m_canopies.size(); ++i) {
     const Canopy& canopy = m_canopies[i];
     const ParachuteSpec& spec = *canopy.spec;
-    render::CanopySnapshot& out = s.canopies[i];
+    CanopySnapshot& out = s.canopies[i];
     out.label = canopy.label;
-    out.kind = spec.kind == ParachuteKind::kDrogue      ? render::CanopyKind::kDrogue
-               : spec.kind == ParachuteKind::kMainPilot ? render::CanopyKind::kMainPilot
-                                                        : render::CanopyKind::kMain;
+    out.kind = spec.kind == ParachuteKind::kDrogue      ? CanopyKind::kDrogue
+               : spec.kind == ParachuteKind::kMainPilot ? CanopyKind::kMainPilot
+                                                        : CanopyKind::kMain;
     out.present = canopy.body >= 0;
     out.released = canopy.phase == CanopyPhase::kReleased;
     out.full_diameter_m = spec.nominal_diameter_m * spec.inflated_diameter_ratio;
@@ -736,7 +734,7 @@ void Simulation::recordSnapshot() {
       out.position_m = m.position_m;
       out.air_velocity_mps = m.velocity_mps - (m_model.wind.at(m.position_m.z()) + m_gust);
     }
-    render::RiserSnapshot& r = s.risers[i];
+    RiserSnapshot& r = s.risers[i];
     r.label = canopy.label;
     r.active = canopy.riser >= 0 && m_world->riserActive(canopy.riser);
     r.rest_length_m = spec.riser.length_m;

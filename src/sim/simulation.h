@@ -162,7 +162,7 @@ class Simulation {
   ContactRecorder m_contacts;  // riser lines' touches on the capsule
   bool m_imposed = false;
   std::vector<double> m_row;  // reused recording buffer
-  render::Snapshot m_snapshot;  // reused snapshot buffer
+  Snapshot m_snapshot;  // reused snapshot buffer
 };
 
 }  // namespace chutesim

@@ -18,25 +18,25 @@ constexpr int kCanopyColumns = 13;   // kind .. reefed
 constexpr int kRiserColumns = 11;    // active .. taut, line
 constexpr int kTailColumns = 1;      // contact_zones
 
-const char* kindName(render::CanopyKind k) {
+const char* kindName(CanopyKind k) {
   switch (k) {
-    case render::CanopyKind::kDrogue: return "drogue";
-    case render::CanopyKind::kMainPilot: return "main_pilot";
-    case render::CanopyKind::kMain: return "main";
+    case CanopyKind::kDrogue: return "drogue";
+    case CanopyKind::kMainPilot: return "main_pilot";
+    case CanopyKind::kMain: return "main";
   }
   return "?";
 }
 
-std::string header(const render::Snapshot& s) {
+std::string header(const Snapshot& s) {
   std::string h = "t_s,phase,x_m,y_m,z_m,quat_w,quat_x,quat_y,quat_z,cg_x_m,cg_y_m,cg_z_m,alt_m,airspeed_mps,"
                   "alpha_deg,beta_deg,alpha_total_deg,p_dps,q_dps,r_dps";
-  for (const render::CanopySnapshot& c : s.canopies) {
+  for (const CanopySnapshot& c : s.canopies) {
     for (const char* f : {"kind", "present", "released", "x_m", "y_m", "z_m", "vx_mps", "vy_mps", "vz_mps", "inflation",
                           "diameter_m", "full_diameter_m", "reefed"}) {
       h += "," + c.label + "." + f;
     }
   }
-  for (const render::RiserSnapshot& r : s.risers) {
+  for (const RiserSnapshot& r : s.risers) {
     for (const char* f : {"active", "ax_m", "ay_m", "az_m", "bx_m", "by_m", "bz_m", "rest_length_m", "tension_N", "taut", "line"}) {
       h += "," + r.label + ".riser." + f;
     }
@@ -79,7 +79,7 @@ std::vector<std::string> split(const std::string& line) {
 SnapshotFileWriter::SnapshotFileWriter(const std::string& path) : m_out(path) {
 }
 
-void SnapshotFileWriter::snapshot(const render::Snapshot& s) {
+void SnapshotFileWriter::snapshot(const Snapshot& s) {
   if (m_rows == 0) m_out << std::string(kMagic) + "\n" + header(s) + "\n";
   m_line.clear();
   appendNumber(m_line, s.t_s);
@@ -90,7 +90,7 @@ void SnapshotFileWriter::snapshot(const render::Snapshot& s) {
   add(m_line, s.capsule_cg_body_m);
   for (double v : {s.altitude_m, s.airspeed_mps, s.alpha_deg, s.beta_deg, s.alpha_total_deg}) add(m_line, v);
   add(m_line, s.rates_dps);
-  for (const render::CanopySnapshot& c : s.canopies) {
+  for (const CanopySnapshot& c : s.canopies) {
     m_line += ',';
     m_line += kindName(c.kind);
     add(m_line, c.present ? 1 : 0);
@@ -100,7 +100,7 @@ void SnapshotFileWriter::snapshot(const render::Snapshot& s) {
     for (double v : {c.inflation, c.diameter_m, c.full_diameter_m}) add(m_line, v);
     add(m_line, c.reefed ? 1 : 0);
   }
-  for (const render::RiserSnapshot& r : s.risers) {
+  for (const RiserSnapshot& r : s.risers) {
     add(m_line, r.active ? 1 : 0);
     add(m_line, r.end_a_m);
     add(m_line, r.end_b_m);
@@ -128,7 +128,7 @@ void SnapshotFileWriter::snapshot(const render::Snapshot& s) {
   ++m_rows;
 }
 
-std::vector<render::Snapshot> readSnapshots(const std::string& path) {
+std::vector<Snapshot> readSnapshots(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(SourceLoc{path, 0, ""}, "cannot read the snapshots file");
   std::string line;
@@ -147,7 +147,7 @@ std::vector<render::Snapshot> readSnapshots(const std::string& path) {
     const std::string& first = head[kHeadColumns + i * kCanopyColumns];
     labels.push_back(first.substr(0, first.rfind(".kind")));
   }
-  std::vector<render::Snapshot> out;
+  std::vector<Snapshot> out;
   while (std::getline(in, line)) {
     ++line_no;
     const std::vector<std::string> f = split(line);
@@ -166,7 +166,7 @@ std::vector<render::Snapshot> readSnapshots(const std::string& path) {
       const double x = num(), y = num(), z = num();
       return Vec3(x, y, z);
     };
-    render::Snapshot s;
+    Snapshot s;
     s.t_s = num();
     s.phase = f[k++];
     s.capsule_position_m = vec();
@@ -182,15 +182,15 @@ std::vector<render::Snapshot> readSnapshots(const std::string& path) {
     s.canopies.resize(n);
     s.risers.resize(n);
     for (size_t i = 0; i < n; ++i) {
-      render::CanopySnapshot& c = s.canopies[i];
+      CanopySnapshot& c = s.canopies[i];
       c.label = labels[i];
       const std::string& kind = f[k++];
       if (kind == "drogue") {
-        c.kind = render::CanopyKind::kDrogue;
+        c.kind = CanopyKind::kDrogue;
       } else if (kind == "main_pilot") {
-        c.kind = render::CanopyKind::kMainPilot;
+        c.kind = CanopyKind::kMainPilot;
       } else if (kind == "main") {
-        c.kind = render::CanopyKind::kMain;
+        c.kind = CanopyKind::kMain;
       } else {
         throw InputError(SourceLoc{path, line_no, ""}, "column " + head[k - 1] + ": unknown canopy kind '" + kind + "'");
       }
@@ -204,7 +204,7 @@ std::vector<render::Snapshot> readSnapshots(const std::string& path) {
       c.reefed = num() != 0;
     }
     for (size_t i = 0; i < n; ++i) {
-      render::RiserSnapshot& r = s.risers[i];
+      RiserSnapshot& r = s.risers[i];
       r.label = labels[i];
       r.active = num() != 0;
       r.end_a_m = vec();

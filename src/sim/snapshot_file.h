@@ -14,7 +14,7 @@ namespace chutesim {
 class SnapshotFileWriter : public SnapshotSink {
  public:
   explicit SnapshotFileWriter(const std::string& path);  // throws WriteError if unwritable
-  void snapshot(const render::Snapshot& s) override;
+  void snapshot(const Snapshot& s) override;
   long long rows() const { return m_rows; }
   void close() { m_out.close(); }  // throws WriteError
 
@@ -26,17 +26,17 @@ class SnapshotFileWriter : public SnapshotSink {
 
 // Every snapshot of a snapshots.csv; throws InputError naming the file and line for anything that is
 // not what SnapshotFileWriter writes.
-std::vector<render::Snapshot> readSnapshots(const std::string& path);
+std::vector<Snapshot> readSnapshots(const std::string& path);
 
 // Keeps every snapshot in memory (a render that flies its own case).
 class SnapshotRecorder : public SnapshotSink {
  public:
-  void snapshot(const render::Snapshot& s) override { m_all.push_back(s); }
-  const std::vector<render::Snapshot>& all() const { return m_all; }
-  std::vector<render::Snapshot> take() { return std::move(m_all); }
+  void snapshot(const Snapshot& s) override { m_all.push_back(s); }
+  const std::vector<Snapshot>& all() const { return m_all; }
+  std::vector<Snapshot> take() { return std::move(m_all); }
 
  private:
-  std::vector<render::Snapshot> m_all;
+  std::vector<Snapshot> m_all;
 };
 
 }  // namespace chutesim

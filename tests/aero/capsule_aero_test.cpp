@@ -202,6 +202,7 @@ TEST_CASE("capsule aero: destabilising Cmq spike between the hang angle and trim
   spec.cmq_factor = 2.5;
   const CapsuleAero scaled = CapsuleAero::load(spec);
   for (double a : {10.0, 147.0, 155.0, 179.0}) {
+    CAPTURE(a);
     // One multiplication of a table value: round-off only.
     CHECK(nearRel(scaled.cmq(a * kDegToRad), 2.5 * nominal().cmq(a * kDegToRad), 1e-14));
   }

@@ -47,7 +47,9 @@ TEST_CASE("grid table: bilinear interpolation is exact on bilinear data, on a no
   CHECK(t.axis(0).size() == xs.size());
   CHECK(t.axis(1).size() == ys.size());
   for (double x : {-10.0, -3.3, 0.0, 1.1, 2.5, 5.0, 29.9, 30.0}) {
+    CAPTURE(x);
     for (double y : {0.1, 0.17, 0.3, 0.55, 0.9}) {
+      CAPTURE(y);
       CHECK(t.eval(1, x, y) == doctest::Approx(bilinear(x, y)).epsilon(kRoundOff));
       CHECK(t.eval(0, x, y) == doctest::Approx(-x).epsilon(kRoundOff));  // value order follows `values`
     }

@@ -2,13 +2,16 @@
 
 #include <cmath>
 
+#include "check_near.h"
 #include "core/air_angles.h"
 
 using namespace chutesim;
 
 TEST_CASE("air angles: eq. 9 round trip and eq. 32") {
   for (double a_deg : {0.0, 30.0, 147.0, 165.0, 200.0, 300.0}) {
+    CAPTURE(a_deg);
     for (double b_deg : {-40.0, 0.0, 0.295, 25.0}) {
+      CAPTURE(b_deg);
       const double a = a_deg * kDegToRad, b = b_deg * kDegToRad;
       const AirAngles angles = airAnglesFromBodyVelocity(68.0 * freestreamDirection(a, b));
       // Round-off only: atan2/asin of exact products, a few ulp of 2 pi.
@@ -24,9 +27,10 @@ TEST_CASE("air angles: eq. 9 round trip and eq. 32") {
 
 TEST_CASE("air angles: the eq. 2 sequence maps the freestream axis onto eq. 9") {
   for (double phi_deg : {0.0, 40.0, -120.0}) {
+    CAPTURE(phi_deg);
     const Mat3 r = freestreamToBody(phi_deg * kDegToRad, 150.0 * kDegToRad, 10.0 * kDegToRad);
     const Vec3 expected = freestreamDirection(150.0 * kDegToRad, 10.0 * kDegToRad);
-    CHECK((r * Vec3::UnitX() - expected).norm() < 1e-14);  // bank does not move the freestream axis
+    CHECK_NEAR_VEC(r * Vec3::UnitX(), expected, 1e-14);  // bank does not move the freestream axis
     CHECK((r.transpose() * r - Mat3::Identity()).norm() < 1e-14);
   }
 }

@@ -13,6 +13,7 @@
 #include "physics/capsule_zones.h"
 #include "physics/contact_shape.h"
 #include "scene/mesh_asset.h"
+#include "check_near.h"
 
 using namespace chutesim;
 
@@ -129,7 +130,7 @@ TEST_CASE("capsule contact shape: signed distance agrees with the shipped mesh n
     if (std::abs(s.offset) > tol) CHECK((q.distance_m < 0) == (s.offset < 0));
     // The nearest point is |distance| away along the normal, and on the mesh to within the facets.
     CHECK((s.p - q.point_m).norm() == doctest::Approx(std::abs(q.distance_m)).epsilon(1e-9));
-    CHECK((q.point_m + q.distance_m * q.normal - s.p).norm() < 1e-9);
+    CHECK_NEAR_VEC(q.point_m + q.distance_m * q.normal, s.p, 1e-9);
     CHECK(mesh.nearest(q.point_m).distance_m <= tol);
   }
   MESSAGE("worst |distance| error against the mesh: " << worst << " m (tolerance " << tol << " m)");
@@ -154,7 +155,7 @@ TEST_CASE("capsule contact shape: zones and distances at known places") {
   const ContactQuery below = shape.query(Vec3(-0.3, 0, 0));
   CHECK(zoneAt(Vec3(-0.3, 0, 0)) == "heat_shield");
   CHECK(below.distance_m == doctest::Approx(0.3).epsilon(1e-12));
-  CHECK((below.normal - Vec3(-1, 0, 0)).norm() < 1e-12);
+  CHECK_NEAR_VEC(below.normal, Vec3(-1, 0, 0), 1e-12);
   CHECK(below.point_m.norm() < 1e-12);
   CHECK(zoneAt(Vec3(3.6, 0, 0)) == "tunnel_hatch");
   CHECK(shape.query(Vec3(3.6, 0, 0)).distance_m == doctest::Approx(3.6 - x_lid).epsilon(1e-12));
@@ -172,7 +173,7 @@ TEST_CASE("capsule contact shape: zones and distances at known places") {
   const ContactQuery in_tunnel = shape.query(Vec3(3.05, 0.1, 0));
   CHECK(zoneAt(Vec3(3.05, 0.1, 0)) == "tunnel_hatch");
   CHECK(in_tunnel.distance_m == doctest::Approx(3.05 - x_lid).epsilon(1e-9));
-  CHECK((in_tunnel.normal - Vec3::UnitX()).norm() < 1e-12);
+  CHECK_NEAR_VEC(in_tunnel.normal, Vec3::UnitX(), 1e-12);
   // Inside the body under the tunnel's rim, the nearest surface is the rim (where the disc meets
   // the tunnel's side), not the covered disc above.
   const ContactQuery under_rim = shape.query(Vec3(x_disc - 0.01, 0, 0.3));
@@ -246,7 +247,7 @@ TEST_CASE("capsule contact shape: the normal is a unit vector and the gradient o
     }
     if (!smooth) continue;
     ++checked;
-    CHECK((gradient - q.normal).norm() < 1e-6);
+    CHECK_NEAR_VEC(gradient, q.normal, 1e-6);
   }
   MESSAGE("normal against the gradient at " << checked << " of " << samples.size() << " points");
   CHECK(checked >= static_cast<int>(0.95 * static_cast<double>(samples.size())));
@@ -278,8 +279,8 @@ TEST_CASE("cylinder shape: distance, normal and nearest point against hand-compu
     CAPTURE(c.what);
     const ContactQuery q = drum.query(c.p);
     CHECK(q.distance_m == doctest::Approx(c.distance).epsilon(1e-12));
-    CHECK((q.normal - c.normal).norm() < 1e-12);
-    CHECK((q.point_m - c.point).norm() < 1e-12);
+    CHECK_NEAR_VEC(q.normal, c.normal, 1e-12);
+    CHECK_NEAR_VEC(q.point_m, c.point, 1e-12);
     CHECK(q.zone == 0);
   }
   // At the centre the side (0.5 m) is nearer than the ends (1 m): any radial direction will do.
@@ -287,7 +288,7 @@ TEST_CASE("cylinder shape: distance, normal and nearest point against hand-compu
   CHECK(centre.distance_m == doctest::Approx(-0.5).epsilon(1e-12));
   CHECK(std::abs(centre.normal.norm() - 1) < 1e-12);
   CHECK(std::abs(centre.normal.z()) < 1e-12);
-  CHECK((centre.point_m - (Vec3(1, 2, 3) + 0.5 * centre.normal)).norm() < 1e-12);
+  CHECK_NEAR_VEC(centre.point_m, (Vec3(1, 2, 3) + 0.5 * centre.normal), 1e-12);
 }
 
 TEST_CASE("capsule contact shape: unwrapped coordinates, bands and features") {

@@ -47,8 +47,11 @@ TEST_CASE("riser: no tension while the end-of-step length is below the rest leng
   const RiserParams p{30.5, 40000.0, 2000.0};
   int checked_slack = 0, checked_taut = 0;
   for (double v0 : {2.0, 10.0, 40.0, 80.0}) {
+    CAPTURE(v0);
     for (double slack : {0.013, 0.31, 1.7}) {
+      CAPTURE(slack);
       for (double h : {0.001, 0.0025, 0.005}) {
+        CAPTURE(h);
         Snatch s(9300.0, 36.0, p, slack, v0);
         for (int i = 0; i < static_cast<int>(1.5 / h); ++i) {
           s.world.step(h);
@@ -109,6 +112,7 @@ TEST_CASE("riser: the snatch peak converges with the step toward c v0") {
   // within 2 % at every step size up to 10 ms.
   const RiserParams p{30.5, 40000.0, 2000.0};
   for (double h : {0.0005, 0.0025, 0.01}) {
+    CAPTURE(h);
     Snatch s(9300.0, 36.0, p, 0.5, 40.0);
     double peak = 0;
     for (int i = 0; i < static_cast<int>(0.5 / h); ++i) {

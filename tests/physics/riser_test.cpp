@@ -35,6 +35,7 @@ void build(Pendulum& p, const RiserParams& params, double start_stretch_m, doubl
 TEST_CASE("riser: steady stretch and tension carry the weight (mg = k e)") {
   const RiserParams params{25.0, 40000.0, 2000.0};  // damping ratio 0.5 for 100 kg
   for (double h : {0.001, 0.005}) {
+    CAPTURE(h);
     Pendulum p;
     build(p, params, 0.0);
     for (int i = 0; i < static_cast<int>(5.0 / h); ++i) p.world.step(h);

@@ -5,6 +5,7 @@
 #include "render/canopy_pose.h"
 #include "render/riser_curve.h"
 #include "render_fixture.h"
+#include "check_near.h"
 
 namespace chutesim::render::test {
 
@@ -22,7 +23,7 @@ TEST_CASE("camera placement is a pure function of the snapshot") {
   // gives a velocity straight down.
   const Viewport vp{0, 0, 1280, 720};
   const CameraPose chase = placeCamera(s, CameraSpec{}, vp.aspect());
-  CHECK((capsuleVelocityDirection(s) + Vec3::UnitZ()).norm() < 1e-9);
+  CHECK_NEAR_VEC(capsuleVelocityDirection(s), -Vec3::UnitZ(), 1e-9);
   CHECK((chase.eye_m - s.capsule_position_m).norm() == doctest::Approx(22));
   const auto c = projectToPixel(chase, vp, s.capsule_position_m);
   REQUIRE(c);
@@ -63,9 +64,9 @@ TEST_CASE("canopy pose: apex along the riser, reefed narrower and longer, bagged
   const CanopyPose open = canopyPose(s.canopies[0], s);
   CHECK(open.visible);
   CHECK_FALSE(open.packed);
-  CHECK((open.axis - Vec3::UnitZ()).norm() < 1e-9);
+  CHECK_NEAR_VEC(open.axis, Vec3::UnitZ(), 1e-9);
   CHECK(open.radius_m == doctest::Approx(3.5));
-  CHECK((open.confluence_m - s.risers[0].end_b_m).norm() < 1e-9);
+  CHECK_NEAR_VEC(open.confluence_m, s.risers[0].end_b_m, 1e-9);
   Snapshot reefed = s;
   reefed.canopies[0].diameter_m = 2.5;
   reefed.canopies[0].reefed = true;
@@ -79,7 +80,7 @@ TEST_CASE("canopy pose: apex along the riser, reefed narrower and longer, bagged
   Snapshot loose = s;
   loose.risers.clear();
   loose.canopies[0].air_velocity_mps = Vec3(10, 0, 0);
-  CHECK((canopyPose(loose.canopies[0], loose).axis + Vec3::UnitX()).norm() < 1e-9);
+  CHECK_NEAR_VEC(canopyPose(loose.canopies[0], loose).axis, -Vec3::UnitX(), 1e-9);
   Snapshot gone = s;
   gone.canopies[0].present = false;
   CHECK_FALSE(canopyPose(gone.canopies[0], gone).visible);
@@ -98,8 +99,8 @@ TEST_CASE("riser curve: straight when taut, a sag of the rest length when slack"
   for (const auto& q : p) lowest = std::min(lowest, q.z() - r.end_a_m.z() - 12.0 * (q.x() - r.end_a_m.x()) / 16.0);
   CHECK(length == doctest::Approx(22).epsilon(0.02));
   CHECK(lowest < -2);  // it hangs below the chord
-  CHECK((p.front() - r.end_a_m).norm() < 1e-12);
-  CHECK((p.back() - r.end_b_m).norm() < 1e-12);
+  CHECK_NEAR_VEC(p.front(), r.end_a_m, 1e-12);
+  CHECK_NEAR_VEC(p.back(), r.end_b_m, 1e-12);
   // Colours: blue at no load, red at full scale and above.
   CHECK(riserTensionColor(0).z() > 0.9);
   CHECK(riserTensionColor(200e3).x() > 0.9);

@@ -7,7 +7,8 @@
 #include <string>
 
 #include "render/renderer.h"
-#include "render/snapshot.h"
+#include "render/run_label.h"
+#include "snapshot/snapshot.h"
 
 namespace chutesim::render::test {
 

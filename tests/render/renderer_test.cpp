@@ -1,7 +1,6 @@
 // The renderer end to end on llvmpipe: what a frame shows, checked with tolerant image measurements.
 #include <doctest/doctest.h>
 
-#include <chrono>
 #include <filesystem>
 #include <stdexcept>
 
@@ -254,38 +253,6 @@ TEST_CASE("missing assets are errors naming the file") {
   CHECK_THROWS_AS(Renderer(0, 36, testAssets()), std::runtime_error);
 }
 
-// Timing only (asserts nothing about speed): `test_render --no-skip -tc="*frame rate*"`.
-TEST_CASE("frame rate at 1280x720 and 640x360" * doctest::skip()) {
-  for (const auto& [w, h, msaa] : {std::tuple{1280, 720, 4}, std::tuple{1280, 720, 2}, std::tuple{1280, 720, 0}, std::tuple{640, 360, 4}}) {
-    RendererAssets assets = testAssets();
-    assets.msaa_samples = msaa;
-    Renderer r(w, h, assets);
-    const Snapshot s = testSnapshot();
-    const RunLabel label = testLabel();
-    for (const CameraMode mode : {CameraMode::kChase, CameraMode::kWide}) {
-      ViewOptions options;
-      if (std::getenv("CHUTESIM_RENDER_BG_ONLY")) options = ViewOptions{false, false, false, false};
-      CameraSpec cam;
-      cam.mode = mode;
-      r.beginFrame();
-      r.drawView(s, label, cam, r.fullFrame());
-      r.endFrame();  // warm-up: shader variants compile on first use
-      const int frames = 100;
-      const auto t0 = std::chrono::steady_clock::now();
-      for (int i = 0; i < frames; ++i) {
-        Snapshot si = s;
-        si.t_s += i * 0.04;
-        r.beginFrame();
-        r.drawView(si, label, cam, r.fullFrame(), options);
-        r.endFrame();
-      }
-      const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const char* mode_name = mode == CameraMode::kChase ? "chase" : "wide";
-      MESSAGE(w << "x" << h << " " << std::string(mode_name) << ", msaa " << r.msaaSamples() << ": " << frames / sec << " fps");
-    }
-  }
-}
-
 }  // namespace chutesim::render::test
 
 namespace chutesim::render::test {
@@ -342,32 +309,44 @@ Snapshot mainClusterSnapshot() {
   return s;
 }
 
-// Writes 1280x720 frames of every camera to $CHUTESIM_RENDER_TEST_OUT (or the temp folder):
-// `test_render --no-skip -tc="*gallery*"`.
-TEST_CASE("gallery of camera modes at 1280x720" * doctest::skip()) {
+// Every camera frames every shot its own way: the three modes give three different images of each
+// shot, and none is the bare background. With $CHUTESIM_RENDER_TEST_OUT set the frames are also
+// written there at 1280x720, as a gallery to look at (`test_render -tc="*camera modes*"`).
+TEST_CASE("camera modes frame each shot differently; a gallery on request") {
   const char* env = std::getenv("CHUTESIM_RENDER_TEST_OUT");
-  const std::string dir = env ? env : std::filesystem::temp_directory_path().string();
-  Renderer r(1280, 720, testAssets());
+  const int w = env ? 1280 : 320, h = env ? 720 : 180;
+  Renderer r(w, h, testAssets());
   const std::pair<const char*, Snapshot> shots[] = {
       {"drogue", testSnapshot()}, {"apex_forward", apexForwardSnapshot()}, {"mains", mainClusterSnapshot()}};
   const std::pair<const char*, CameraMode> modes[] = {
       {"chase", CameraMode::kChase}, {"side", CameraMode::kSide}, {"wide", CameraMode::kWide}};
+  const Snapshot empty = testSnapshot();
+  r.beginFrame();
+  r.drawView(empty, testLabel(), CameraSpec{}, r.fullFrame(), ViewOptions{false, false, false, false});
+  const std::vector<std::uint8_t> background = r.endFrame().rgba;
   for (const auto& [name, snap] : shots) {
+    std::vector<std::vector<std::uint8_t>> images;
     for (const auto& [mode_name, mode] : modes) {
+      CAPTURE(name);
+      CAPTURE(mode_name);
       CameraSpec cam;
       cam.mode = mode;
       r.beginFrame();
       r.drawView(snap, testLabel(), cam, r.fullFrame());
-      writePng(r.endFrame(), dir + "/gallery_" + name + "_" + mode_name + ".png");
+      const Image& image = r.endFrame();
+      CHECK(image.rgba != background);
+      for (const auto& other : images) CHECK(image.rgba != other);
+      images.push_back(image.rgba);
+      if (env) writePng(image, std::string(env) + "/gallery_" + name + "_" + mode_name + ".png");
     }
   }
+  if (!env) return;
   r.beginFrame();
   CameraSpec wide;
   wide.mode = CameraMode::kWide;
   r.drawView(mainClusterSnapshot(), testLabel(), wide, r.half(0));
   r.drawView(apexForwardSnapshot(), testLabel(), CameraSpec{}, r.half(1));
-  writePng(r.endFrame(), dir + "/gallery_side_by_side.png");
-  MESSAGE("gallery written to " << dir);
+  writePng(r.endFrame(), std::string(env) + "/gallery_side_by_side.png");
 }
 
 }  // namespace chutesim::render::test

@@ -36,24 +36,29 @@ TEST_CASE("bad scenes: every file in tests/scene/bad fails at the expected line 
     *substring = body.substr(colon + 2);
     return !substring->empty();
   };
+  // A SUBCASE per file: doctest runs the case once per file, so every failing file is reported, not
+  // only the first (a REQUIRE ends its own file's subcase).
   for (const auto& file : files) {
-    const std::string path = file.string();
-    CAPTURE(path);
-    std::ifstream in(path);
-    std::string first;
-    std::getline(in, first);
-    int line = 0;
-    std::string substring;
-    REQUIRE_MESSAGE(parseExpect(first, &line, &substring), "first line must be <!-- expect: LINE: substring -->");
+    const std::string name = file.filename().string();
+    SUBCASE(name.c_str()) {
+      const std::string path = file.string();
+      CAPTURE(path);
+      std::ifstream in(path);
+      std::string first;
+      std::getline(in, first);
+      int line = 0;
+      std::string substring;
+      REQUIRE_MESSAGE(parseExpect(first, &line, &substring), "first line must be <!-- expect: LINE: substring -->");
 
-    const auto e = test::inputErrorOf([&] { readScenario(path); });
-    REQUIRE_MESSAGE(e.has_value(), "no InputError");
-    const std::string what = e->what();
-    CAPTURE(what);
-    CHECK(e->where().file == path);
-    CHECK(e->where().line == line);
-    CHECK(what.find(substring) != std::string::npos);
-    CHECK(what.find('\n') == std::string::npos);
-    CHECK(what.rfind(path + ":" + std::to_string(line) + ": ", 0) == 0);
+      const auto e = test::inputErrorOf([&] { readScenario(path); });
+      REQUIRE_MESSAGE(e.has_value(), "no InputError");
+      const std::string what = e->what();
+      CAPTURE(what);
+      CHECK(e->where().file == path);
+      CHECK(e->where().line == line);
+      CHECK(what.find(substring) != std::string::npos);
+      CHECK(what.find('\n') == std::string::npos);
+      CHECK(what.rfind(path + ":" + std::to_string(line) + ": ", 0) == 0);
+    }
   }
 }

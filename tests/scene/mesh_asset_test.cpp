@@ -15,6 +15,7 @@ TEST_CASE("mesh: OBJ groups arrive as named zones of triangles") {
   CHECK(m.zones[1].name == "backshell");
   CHECK(m.zones[1].triangles.size() == 3);
   for (const auto& z : m.zones) {
+    CAPTURE(z.name);
     for (const auto& t : z.triangles) {
       for (int i : t) CHECK((i >= 0 && i < static_cast<int>(z.vertices.size())));
     }

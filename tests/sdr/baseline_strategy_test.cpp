@@ -128,6 +128,7 @@ TEST_CASE("REQ-BASE-2: the RSS condition needs the percentage decreasing, not on
   BaselineStrategy s;
   const double rss[] = {0.0, 1.0, 0.0, 0.1, 0.2, 0.3};
   for (double v : rss) {
+    CAPTURE(v);
     NavState n = hangingState(v, 0.0);
     n.window.open = true;
     n.window.time_to_close_s = 5.0;

@@ -42,6 +42,7 @@ const RotState kCoupled{140.0 * kDeg, 4.0 * kDeg, 0.2, 0.35, -0.1};
 
 TEST_CASE("REQ-PRED-3 predictor latency: the t = 0 point is the start integrated by exactly the latency") {
   for (const double latency : {0.0, 0.07, 0.073, 0.0049, 0.25}) {
+    CAPTURE(latency);
     PredictorParams p = linearParams();
     p.latency_s = latency;
     Collected got;
@@ -83,6 +84,7 @@ TEST_CASE("REQ-PRED-3 predictor latency: a larger latency moves t_go earlier by 
   REQUIRE(p0.t_go_s > 1.5);
   REQUIRE(p0.t_go_s < 2.1);
   for (const double latency : {0.02, 0.05, 0.07, 0.073, 0.1, 0.2, 0.5}) {
+    CAPTURE(latency);
     p.latency_s = latency;
     // The window left after the command is unchanged, so only the minimum's time relative to the
     // command moves: the physical minimum is latency after the command.

@@ -233,6 +233,7 @@ LoopResult closedLoop(double period_s, double window_s, const RotState& start) {
 TEST_CASE("REQ-PRED-8 predictor: release on the frame nearest the predicted minimum (40 Hz and 5 Hz)") {
   const RotState start{150.0 * kDeg, 2.0 * kDeg, 0.05, -0.3, 0.04};
   for (const double period : {0.025, 0.1, 0.2}) {
+    CAPTURE(period);
     const LoopResult r = closedLoop(period, 3.0, start);
     MESSAGE("period " << period << " s: command at " << r.command_time_s << " s, best command time "
                       << r.best_command_s << " s, |difference| " << std::abs(r.command_time_s - r.best_command_s));

@@ -39,6 +39,7 @@ TEST_CASE("REQ-PRED-10 simplified dynamics: hanging still is an equilibrium (eq.
 TEST_CASE("REQ-PRED-10 simplified dynamics: the chute pitching moment off the hang angle is eq. 18") {
   const VehicleModel m = chuteOnly();
   for (const double off : {0.1, -0.3, 1.0}) {
+    CAPTURE(off);
     const RotState d = derivative(m, RotState{kHang + off, 0.0, 0.0, 0.0, 0.0}, kQbar, kVinf);
     // eq. 18 with beta = 0 and no rates (exact: no small-angle step): -q (CdS) R sin(a - a_hang).
     const double expect = -kQbar * m.chute_drag_area_m2 * kR * std::sin(off) / m.iyy_kgm2;
@@ -53,6 +54,7 @@ TEST_CASE("REQ-PRED-10 simplified dynamics: the attach-point damping of eq. 1") 
   // At the hang angle v_inf is along -R and w x R is perpendicular to both, so R x F is exactly
   // -q (CdS) R^2 w / sqrt(V^2 + |w|^2 R^2): a damping moment opposing the rotation.
   for (const double wy : {0.5, -0.2, 3.0}) {
+    CAPTURE(wy);
     const RotState d = derivative(m, RotState{kHang, 0.0, 0.0, wy, 0.0}, kQbar, kVinf);
     const double expect =
         -kQbar * m.chute_drag_area_m2 * kR * kR * wy / std::sqrt(kVinf * kVinf + wy * wy * kR * kR) / m.iyy_kgm2;
@@ -92,6 +94,7 @@ TEST_CASE("REQ-PRED-10 simplified dynamics: tan(beta) is guarded at +-90 deg and
   const VehicleModel m = chuteOnly();
   // The FP traps of the strict main are on: an inf or NaN here fails the test where it is born.
   for (const double b : {0.5 * kPi, -0.5 * kPi}) {
+    CAPTURE(b);
     const RotState d = derivative(m, RotState{1.0, b, 0.3, 0.1, 0.2}, kQbar, kVinf);
     CHECK(std::isfinite(d.alpha));
     // beta clamped 1e-6 rad inside +-90 deg: |tan| ~ 1e6, so |alpha'| is about 1e6 times the

@@ -10,6 +10,7 @@
 #include "scene_fixture.h"
 #include "sim/simulation.h"
 #include "sim/snapshot_file.h"
+#include "check_near.h"
 
 using namespace chutesim;
 
@@ -19,13 +20,13 @@ struct Tee : SnapshotSink {
   SnapshotSink* a;
   SnapshotSink* b;
   Tee(SnapshotSink* x, SnapshotSink* y) : a(x), b(y) {}
-  void snapshot(const render::Snapshot& s) override {
+  void snapshot(const Snapshot& s) override {
     a->snapshot(s);
     b->snapshot(s);
   }
 };
 
-void checkSame(const render::Snapshot& x, const render::Snapshot& y) {
+void checkSame(const Snapshot& x, const Snapshot& y) {
   CHECK(x.t_s == y.t_s);
   CHECK(x.phase == y.phase);
   CHECK(x.capsule_position_m == y.capsule_position_m);
@@ -66,7 +67,7 @@ TEST_CASE("snapshots: what the executive records is the truth, and snapshots.csv
   const Model model = buildModel(test::shippedScene("nominal.xml"));
   const std::string path = (std::filesystem::temp_directory_path() / ("snapshots_" + std::to_string(getpid()) + ".csv")).string();
   SnapshotRecorder memory;
-  std::vector<render::Snapshot> read;
+  std::vector<Snapshot> read;
   {
     SnapshotFileWriter file(path);
     Tee tee(&memory, &file);
@@ -85,8 +86,8 @@ TEST_CASE("snapshots: what the executive records is the truth, and snapshots.csv
 
   // The truth in them: two drogues and three pilots and mains; the drogues taut and inflated under
   // the ride, released after; tension in the riser of an inflated canopy; the CG and attitude as sampled.
-  const render::Snapshot* ride = nullptr;
-  const render::Snapshot* end = &read.back();
+  const Snapshot* ride = nullptr;
+  const Snapshot* end = &read.back();
   for (const auto& s : read) {
     if (s.phase == "drogue_ride" && s.t_s > 30) {
       ride = &s;
@@ -95,13 +96,13 @@ TEST_CASE("snapshots: what the executive records is the truth, and snapshots.csv
   }
   REQUIRE(ride != nullptr);
   REQUIRE(ride->canopies.size() == 8);
-  CHECK(ride->canopies[0].kind == render::CanopyKind::kDrogue);
+  CHECK(ride->canopies[0].kind == CanopyKind::kDrogue);
   CHECK(ride->canopies[0].present);
   CHECK(ride->canopies[0].inflation == doctest::Approx(1.0));
   CHECK(ride->risers[0].active);
   CHECK(ride->risers[0].taut);
   CHECK(ride->risers[0].tension_N > 1000);
-  CHECK((ride->risers[0].end_b_m - ride->canopies[0].position_m).norm() < 1e-9);  // the riser ends at the canopy
+  CHECK_NEAR_VEC(ride->risers[0].end_b_m, ride->canopies[0].position_m, 1e-9);  // the riser ends at the canopy
   CHECK_FALSE(ride->canopies[7].present);  // the mains are still stowed
   CHECK(end->canopies[0].released);
   CHECK_FALSE(end->risers[0].active);
@@ -125,13 +126,13 @@ TEST_CASE("snapshots: riser lines, their touching segments and the zones hit com
     Simulation(model, options).run();
     file.close();
   }
-  const std::vector<render::Snapshot> read = readSnapshots(path);
+  const std::vector<Snapshot> read = readSnapshots(path);
   std::filesystem::remove(path);
   REQUIRE(read.size() == memory.all().size());
   bool lines = false, touching = false;
   for (size_t k = 0; k < read.size(); ++k) {
     checkSame(memory.all()[k], read[k]);
-    for (const render::RiserSnapshot& r : read[k].risers) {
+    for (const RiserSnapshot& r : read[k].risers) {
       lines = lines || !r.line_m.empty();
       for (unsigned char t : r.touching) touching = touching || t;
       if (!r.line_m.empty()) CHECK(r.segment_tension_N.size() + 1 == r.line_m.size());
@@ -150,7 +151,7 @@ TEST_CASE("snapshots: a file that is not one, or a damaged row, is an input erro
   CHECK_THROWS_AS(readSnapshots(path), InputError);
   {
     SnapshotFileWriter w(path);
-    render::Snapshot s;
+    Snapshot s;
     s.phase = "window";
     w.snapshot(s);
   }

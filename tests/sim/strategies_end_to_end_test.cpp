@@ -49,6 +49,7 @@ TEST_CASE("oracle: tries the window on its grid and keeps the best minimum total
   // A trial is a branch of the shared ride flown to main inflation: its minimum total AoA is the
   // straight full run's, bit for bit.
   for (const size_t k : {size_t{0}, size_t{3}, size_t{9}}) {
+    CAPTURE(k);
     RunOptions imposed;
     imposed.seed = 1;
     imposed.release_offset_s = o.trials[k].offset_s;

@@ -1,13 +1,15 @@
 #pragma once
-// What the renderer sees of a run: plain snapshots the simulation records (DESIGN.md convention 10).
-// No Bullet, no model: any recorded run can be rendered later from its snapshots.csv. World axes are
+// A run as the executive records it for drawing: plain snapshots (DESIGN.md convention 10), in a
+// module of their own that the executive (src/sim) fills and the renderer (render/) reads, so that
+// neither depends on the other. No Bullet, no model: any recorded run can be rendered later from its
+// snapshots.csv. World axes are
 // ENU (x east, y north, z up), metres; attitudes are body (structural frame) to world.
 #include <string>
 #include <vector>
 
 #include "core/vec.h"
 
-namespace chutesim::render {
+namespace chutesim {
 
 enum class CanopyKind { kDrogue, kMainPilot, kMain };
 
@@ -54,13 +56,4 @@ struct Snapshot {
   std::vector<std::string> contact_zones;  // zones of the capsule a riser has pressed on so far (loaded contact)
 };
 
-// What the run was and what has happened by a snapshot's time, for the HUD.
-struct RunLabel {
-  std::string strategy;            // e.g. "predictor"
-  std::string title;               // e.g. the scene's title and case
-  double release_time_s = -1;      // physical release, -1 if none
-  double window_open_time_s = -1;
-  double window_close_time_s = -1;
-};
-
-}  // namespace chutesim::render
+}  // namespace chutesim
