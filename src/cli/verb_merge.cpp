@@ -21,16 +21,6 @@
 #include "sdr/strategy_names.h"
 
 namespace chutesim::cli {
-namespace {
-
-// "case N is not of shard K/N" when the row at `in` is not of the shard `m` flew, else "".
-void checkShard(const CsvReader& in, long case_index, const mc::CampaignManifest& m) {
-  if (case_index % m.shard_count == m.shard_index) return;
-  throw InputError(in.at(0), "case " + std::to_string(case_index) + " is not of shard " + std::to_string(m.shard_index) +
-                                 "/" + std::to_string(m.shard_count));
-}
-
-}  // namespace
 
 int verbMerge(const Args& args) {
   const std::vector<OptionDecl> decls = {
@@ -76,7 +66,7 @@ int verbMerge(const Args& args) {
       // The case index is bounded by the campaign before it keys anything (a crafted 999999999999
       // once sized the list of gaps).
       const long case_index = static_cast<long>(in.integer(0, 0, m.cases - 1));
-      checkShard(in, case_index, m);
+      mc::checkShardRow(in, case_index, m.shard_index, m.shard_count);
       const std::string& strategy = in.field(1);
       if (!sdr::isStrategyName(strategy)) throw InputError(in.at(1), "unknown strategy " + quotedInput(strategy));
       if (std::find(m.strategies.begin(), m.strategies.end(), strategy) == m.strategies.end()) {
@@ -92,7 +82,7 @@ int verbMerge(const Args& args) {
       f.next();  // the header
       while (f.next()) {
         if (f.torn()) break;
-        checkShard(f, static_cast<long>(f.integer(0, 0, m.cases - 1)), m);
+        mc::checkShardRow(f, f.integer(0, 0, m.cases - 1), m.shard_index, m.shard_count);
         if (!sdr::isStrategyName(f.field(1))) throw InputError(f.at(1), "unknown strategy " + quotedInput(f.field(1)));
         failure_rows.push_back(f.line());
       }

@@ -13,7 +13,7 @@ std::vector<std::string> split(const std::string& line, std::vector<std::size_t>
   std::vector<std::string> out;
   std::string field;
   bool quoted = false;
-  if (columns) columns->assign(1, 1);
+  columns->assign(1, 1);
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
     if (quoted) {
@@ -30,7 +30,7 @@ std::vector<std::string> split(const std::string& line, std::vector<std::size_t>
     } else if (c == ',') {
       out.push_back(field);
       field.clear();
-      if (columns) columns->push_back(i + 2);
+      columns->push_back(i + 2);
     } else {
       field += c;
     }
@@ -40,8 +40,6 @@ std::vector<std::string> split(const std::string& line, std::vector<std::size_t>
 }
 
 }  // namespace
-
-std::vector<std::string> splitCsv(const std::string& line) { return split(line, nullptr); }
 
 CsvReader::CsvReader(const std::string& path, const std::string& what) : m_path(path) {
   std::error_code ec;

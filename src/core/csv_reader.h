@@ -13,9 +13,6 @@
 
 namespace chutesim {
 
-// The fields of one line (no newline).
-std::vector<std::string> splitCsv(const std::string& line);
-
 class CsvReader {
  public:
   // Opens `path`; InputError when it cannot be read (missing, a folder). `what` names the file in

@@ -116,11 +116,7 @@ CampaignReport runCampaign(const ScenarioSpec& nominal, const CampaignOptions& o
     const std::string differs = manifestDifference(readManifest(manifest_path), manifest, true);
     if (!differs.empty()) throw std::runtime_error("--resume: " + options.out_dir + " holds another campaign (" + differs + ")");
     done = finishedRows(cases_path, header, options.cases, [&options](const CsvReader& row) {
-      const long long case_index = row.integer(0, 0, options.cases - 1);
-      if (case_index % options.shard_count != options.shard_index) {
-        throw InputError(row.at(0), "case " + std::to_string(case_index) + " is not of shard " +
-                                        std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count));
-      }
+      checkShardRow(row, row.integer(0, 0, options.cases - 1), options.shard_index, options.shard_count);
       if (!sdr::isStrategyName(row.field(1))) throw InputError(row.at(1), "unknown strategy " + quotedInput(row.field(1)));
     });
     keepFinishedRows(failures_path, kFailuresHeader, "failures file", done);

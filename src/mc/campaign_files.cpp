@@ -142,6 +142,12 @@ std::set<std::pair<long, std::string>> finishedRows(const std::string& path, con
   return done;
 }
 
+void checkShardRow(const CsvReader& row, long long case_index, int shard_index, int shard_count) {
+  if (case_index % shard_count == shard_index) return;
+  throw InputError(row.at(0), "case " + std::to_string(case_index) + " is not of shard " + std::to_string(shard_index) +
+                                  "/" + std::to_string(shard_count));
+}
+
 void keepFinishedRows(const std::string& path, const std::string& header, const std::string& what,
                       const std::set<std::pair<long, std::string>>& done) {
   std::string kept = header + "\n";

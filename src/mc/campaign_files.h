@@ -46,6 +46,8 @@ std::string failureRow(long case_index, const std::string& strategy, std::uint64
 // row (a strategy name) and throw. Throws std::runtime_error if the header differs (another scene
 // or other dispersions), InputError at its file, line and column for a bad row.
 using RowCheck = std::function<void(const CsvReader&)>;
+// InputError at the row's case field when `case_index` is not of shard `shard_index`/`shard_count`.
+void checkShardRow(const CsvReader& row, long long case_index, int shard_index, int shard_count);
 std::set<std::pair<long, std::string>> finishedRows(const std::string& path, const std::string& header,
                                                   long first_count, const RowCheck& check_row);
 

@@ -548,8 +548,10 @@ sdr::NavState Simulation::navigatedState() const {
 void Simulation::applyForces() {
   const double t = time();
   m_gust = m_turbulence->step(m_h, m_sample.airspeed_mps);
-  // Riser lines' nodes see the air at the capsule (they span tens of metres: the same air).
-  if (m_model.hasRiserLines()) m_world->setAir(m_sample.density_kgpm3, m_sample.wind_mean_mps + m_gust);
+  // Riser lines' nodes see the air at the capsule (they span tens of metres: the same air). The
+  // contact shape exists exactly when a riser is a line (sim/model.cpp), and testing it costs no
+  // walk over the scene in the step.
+  if (m_model.capsule_contact) m_world->setAir(m_sample.density_kgpm3, m_sample.wind_mean_mps + m_gust);
   // Capsule: table aerodynamics about the CG, from the air-relative velocity (eq. 7 in full).
   {
     // The capsule has not moved since it was sampled (a mortar's impulse changes only its
