@@ -3,7 +3,8 @@
 #   bash tools/fuzz.sh scene_reader --runs 1000000      a given number of inputs
 #   bash tools/fuzz.sh aero_table --seconds 60          for a given time (what CI does)
 # The corpus persists in build-fuzz/corpus/TARGET (seeded from scenes/ and assets/aero/); findings
-# go to build-fuzz/findings/TARGET/ and make the script exit non-zero. Each finding, once fixed,
+# go to build-fuzz/findings/TARGET/ and make the script exit non-zero (slow units go to
+# build-fuzz/slow/TARGET/ and do not). Each finding, once fixed,
 # becomes a regression case (tests/scene/bad/ for scenes, tests/aero/grid_table_test.cpp for tables).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -58,12 +59,23 @@ if [ -z "$(ls -A "$corpus")" ]; then
   fi
 fi
 
-args=(-artifact_prefix="$findings/" -print_final_stats=1 -timeout=10 -rss_limit_mb=2048)
+# A hang is a finding; a slow unit is not, by itself: its time depends on what else the machine runs
+# (CI once recorded an 18 s unit on a busy machine). So the timeout is long enough that only a hang
+# reaches it, and slow units (over 5 s) are kept and listed in build-fuzz/slow/TARGET/ for a look,
+# without failing the script.
+args=(-artifact_prefix="$findings/" -print_final_stats=1 -timeout=120 -report_slow_units=5 -rss_limit_mb=2048)
 [ "$runs" != -1 ] && args+=(-runs="$runs")
 [ "$seconds" != 0 ] && args+=(-max_total_time="$seconds")
 [ "$target" = scene_reader ] && args+=(-dict=tests/fuzz/scene.dict -max_len=16384)
 [ "$target" = aero_table ] && args+=(-max_len=65536)
 "./build-fuzz/fuzz_$target" "${args[@]}" "$corpus"
+slow="build-fuzz/slow/$target"
+for f in "$findings"/slow-unit-*; do
+  [ -e "$f" ] || continue
+  mkdir -p "$slow"
+  mv "$f" "$slow/"
+  echo "fuzz.sh: slow unit kept in $slow/$(basename "$f") (not a failure; time it alone to see if it is slow)" >&2
+done
 if [ -n "$(ls -A "$findings")" ]; then
   echo "fuzz.sh: findings in $findings" >&2
   exit 1

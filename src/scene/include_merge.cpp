@@ -116,6 +116,7 @@ class IncludeResolver {
 
  private:
   std::vector<std::string> m_chain;  // canonical paths of the files being read, outermost first
+  int m_files_read = 0;              // through includes, repeats counted
 
   XmlNode resolveTree(XmlNode tree, int depth) {
     const std::string file = tree.loc.file;
@@ -170,6 +171,9 @@ class IncludeResolver {
     checkAttributeValue(*rule.attribute("file"), *file_attr);
     if (depth + 1 > kMaxIncludeDepth) {
       throw InputError(inc.loc, "includes nested deeper than " + std::to_string(kMaxIncludeDepth) + " levels");
+    }
+    if (++m_files_read > kMaxIncludedFiles) {
+      throw InputError(inc.loc, "more than " + std::to_string(kMaxIncludedFiles) + " files included by this scene; that is the limit");
     }
     const std::string path = resolveScenePath(inc.loc.file, file_attr->value);
     std::error_code ec;

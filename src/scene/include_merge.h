@@ -16,10 +16,14 @@
 namespace chutesim {
 
 constexpr int kMaxIncludeDepth = 16;
+// Files read through includes by one scene, repeats counted: a scene of a few kilobytes naming one
+// base hundreds of times would otherwise cost seconds of reading and merging (a fuzzing find).
+// The shipped scenes read at most 3.
+constexpr int kMaxIncludedFiles = 64;
 
 // Reads `path` (or `text` standing for the file `name`) with includes resolved recursively (paths
 // relative to the including file) and merged. Throws InputError for syntax errors, missing
-// includes, cycles, too deep nesting, misplaced includes, duplicates within one file and
+// includes, cycles, too deep nesting, more than kMaxIncludedFiles files, misplaced includes, duplicates within one file and
 // element-wide units that do not fit.
 XmlNode loadMergedScene(const std::string& path);
 XmlNode loadMergedSceneText(const std::string& text, const std::string& name);

@@ -1,6 +1,6 @@
 #pragma once
 // One parachute of a kind at run time: its phase, its body and riser in the physics world, its
-// inflation and its apparent mass.
+// inflation and its apparent mass (the air's forces on it: aero/canopy_aero.h).
 #include <string>
 #include <vector>
 
@@ -40,9 +40,5 @@ struct Canopy {
   std::vector<LoadPeak> stage_loads;  // one per stage
   int pilot = -1;           // main: index of its pilot among the canopies
 };
-
-// Apparent (added) mass of the air the canopy carries: k_a rho (pi/6) D_p^3, with the projected
-// diameter D_p growing as the square root of the drag area (inflation fraction f): D_p = D_p,full sqrt(f).
-double apparentMass(const ParachuteSpec& spec, double density_kgpm3, double inflation_fraction);
 
 }  // namespace chutesim

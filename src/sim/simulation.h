@@ -1,7 +1,9 @@
 #pragma once
 // The executive of one case (DESIGN.md convention 5): integer ticks, a fixed stage order each tick
-//   sample truth -> sequence and release logic -> forces -> physics step -> metrics, record, checks
-// and a case record at the end.
+//   sequence -> flight software -> release -> record -> end? -> forces -> physics step -> contacts
+//   -> sample truth -> fault check -> metrics -> surface?
+// and a case record at the end. step() is that list; each stage is in a file of its own
+// (docs/architecture.md).
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -106,32 +108,51 @@ class Simulation {
   };
 
   Simulation(const Simulation&);  // for branches only
+  bool addFlightSoftware(const std::string& name);  // false: no strategy of that name flies (the oracle)
+  long long ticksFor(double seconds) const;
+  void addEvent(const std::string& name, const std::string& subject, const std::string& detail = "");
+  const Canopy& canopy(const std::string& label) const;
+
+  // The stages of step(), in order, each in its own file (docs/architecture.md).
+  // capsule_sampling.cpp
+  void sampleCapsule();
+  // deployment_sequence.cpp
+  void runSequence();
+  void fireMortar(Canopy& canopy);
+  void extractBag(Canopy& main);
+  void stretchLines(Canopy& canopy, double t_s);
+  void commandRelease(sdr::ReleaseReason reason);
+  void releaseDrogues();
+  // state_imposer.cpp
+  void imposeAt(const std::string& event);
+  void imposeState();
+  // flight_software_rate_group.cpp
+  bool windowOpeningDue() const;
+  void runFlightSoftware();
+  void countConditions(const sdr::Telemetry& telemetry, double since_open_s);
+  sdr::NavState navigatedState() const;
+  // recording.cpp, snapshot_fill.cpp
+  void recordTick();
+  void record();
+  void recordSnapshot();
+  void recordContacts();
+  // air_loads.cpp
+  void applyForces();
+  void applyCapsuleAero();
+  void applyCanopyAero(Canopy& canopy, double t_s);
+  // load_tracking.cpp
+  void updateMetrics();
+  void trackLoads(Canopy& canopy, const RiserState& riser, double t_s);
+  // run_end.cpp
+  bool endBeforeStep();
+  bool checkState();
+  void endAtSurface(const CapsuleSample& before);
+  void land(const CapsuleSample& before);
+  void finish(Outcome outcome, const std::string& diagnostic);
+  // shared_ride.cpp
   void requireBranchPoint() const;
   void adoptFlightSoftware();
   void countFrames();
-  void recordContacts();
-  void imposeAt(const std::string& event);
-  void imposeState();
-  bool windowOpeningDue() const;
-  sdr::NavState navigatedState() const;
-  void buildCanopies();
-  void sampleCapsule();
-  void runSequence();
-  void runFlightSoftware();
-  void countConditions(const sdr::Telemetry& telemetry, double since_open_s);
-  void fireMortar(Canopy& canopy);
-  void extractBag(Canopy& main);
-  void commandRelease(sdr::ReleaseReason reason);
-  void releaseDrogues();
-  void applyForces();
-  void updateMetrics();
-  void trackLoads(Canopy& canopy, const RiserState& riser, double t_s);
-  void record();
-  void recordSnapshot();
-  bool checkState();
-  void addEvent(const std::string& name, const std::string& subject, const std::string& detail = "");
-  void finish(Outcome outcome, const std::string& diagnostic);
-  void land(const Vec3& position_before_m, const Vec3& velocity_before_mps, double time_before_s);
 
   const Model& m_model;
   RunOptions m_options;
