@@ -1,6 +1,7 @@
 #include "cli/arguments.h"
 
 #include <charconv>
+#include <iostream>
 
 #include "core/quoted_input.h"
 #include "sdr/strategy_names.h"
@@ -25,7 +26,7 @@ Arguments::Arguments(const std::vector<std::string>& args, const std::vector<Opt
       if (d.name == name) decl = &d;
     }
     if (!decl) throw UsageError{"unknown option --" + name};
-    if (!decl->takes_value) {
+    if (!decl->takesValue()) {
       if (inline_value) throw UsageError{"option --" + name + " takes no value"};
       m_options[name] = "";
       continue;
@@ -74,13 +75,115 @@ long long Arguments::boundedValue(const std::string& name, long long fallback, l
   return static_cast<long long>(v);
 }
 
+namespace {
+
+constexpr std::size_t kHelpWidth = 100;  // columns of the usage lines, as the verbs' texts are written
+constexpr std::size_t kOptionColumn = 24;
+
+const OptionDecl kHelpOption{"help", "", "this text"};
+
+std::string operandText(const VerbSpec& spec) {
+  switch (spec.operands) {
+    case Operands::kNone: return "";
+    case Operands::kOne: return spec.operand;
+    case Operands::kOptionalOne: return "[" + spec.operand + "]";
+    case Operands::kOneOrMore: return spec.operand + "...";
+  }
+  return "";
+}
+
+std::string optionText(const OptionDecl& d) {
+  std::string t = "--" + d.name + (d.takesValue() ? " " + d.value_name : "");
+  if (!d.required) t = "[" + t + "]";
+  if (d.repeatable) t += "...";
+  return t;
+}
+
+// "usage: chutesim VERB" and the words after it, wrapped under the first word after the verb.
+std::string usageLine(const VerbSpec& spec) {
+  const std::string head = "usage: chutesim " + spec.name;
+  std::vector<std::string> words;
+  if (spec.operands != Operands::kNone) words.push_back(operandText(spec));
+  // Required options first, as they are written in a command.
+  for (const OptionDecl& d : spec.options) {
+    if (d.required) words.push_back(optionText(d));
+  }
+  for (const OptionDecl& d : spec.options) {
+    if (!d.required) words.push_back(optionText(d));
+  }
+  std::string out = head, line = head;
+  const std::string indent(head.size(), ' ');
+  for (const std::string& w : words) {
+    if (line.size() + 1 + w.size() > kHelpWidth && line.size() > head.size()) {
+      out += "\n" + indent;
+      line = indent;
+    }
+    out += " " + w;
+    line += " " + w;
+  }
+  return out + "\n";
+}
+
 std::string optionsHelp(const std::vector<OptionDecl>& decls) {
   std::string out;
   for (const OptionDecl& d : decls) {
-    std::string left = "  --" + d.name + (d.takes_value ? " VALUE" : "");
-    if (left.size() < 24) left.resize(24, ' ');
+    std::string left = "  --" + d.name + (d.takesValue() ? " " + d.value_name : "");
+    if (left.size() < kOptionColumn) left.resize(kOptionColumn, ' ');
     out += left + " " + d.help + "\n";
   }
+  return out;
+}
+
+}  // namespace
+
+std::string verbHelp(const VerbSpec& spec) {
+  std::string out = usageLine(spec);
+  for (const std::string& form : spec.other_forms) out += "       " + form + "\n";
+  out += "\n" + spec.description;
+  if (!spec.description.empty() && spec.description.back() != '\n') out += "\n";
+  std::vector<OptionDecl> all = spec.options;
+  all.push_back(kHelpOption);
+  return out + "\n" + optionsHelp(all);
+}
+
+std::optional<Arguments> parseVerb(const std::vector<std::string>& args, const VerbSpec& spec) {
+  std::vector<OptionDecl> all = spec.options;
+  all.push_back(kHelpOption);
+  Arguments a(args, all);
+  if (a.has("help")) {
+    std::cout << verbHelp(spec);
+    return std::nullopt;
+  }
+  const std::size_t n = a.positional().size();
+  switch (spec.operands) {
+    case Operands::kNone:
+      if (n != 0) throw UsageError{"takes no operand, got " + quotedInput(a.positional()[0])};
+      break;
+    case Operands::kOne:
+      if (n != 1) throw UsageError{"needs exactly one " + spec.operand};
+      break;
+    case Operands::kOptionalOne:
+      if (n > 1) throw UsageError{"takes at most one " + spec.operand};
+      break;
+    case Operands::kOneOrMore:
+      if (n == 0) throw UsageError{"needs at least one " + spec.operand};
+      break;
+  }
+  for (const OptionDecl& d : spec.options) {
+    if (d.required && !a.has(d.name)) throw UsageError{"needs --" + d.name + " " + d.value_name};
+  }
+  return a;
+}
+
+OptionDecl forceOption() {
+  return {"force", "", "clear the tool's earlier files in the output folder first (else such a folder is refused)"};
+}
+
+OptionDecl threadsOption() { return {"threads", "T", "worker threads (default: the cores of the machine)"}; }
+
+std::vector<OptionDecl> optionGroups(std::initializer_list<std::vector<OptionDecl>> groups) {
+  std::vector<OptionDecl> out;
+  for (const auto& g : groups) out.insert(out.end(), g.begin(), g.end());
   return out;
 }
 

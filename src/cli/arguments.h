@@ -1,6 +1,7 @@
 #pragma once
 // A small strict command-line parser: positional arguments and --options, each option declared
 // with whether it takes a value. Unknown options are errors (exit code 2), never ignored.
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <string>
@@ -8,11 +9,29 @@
 
 namespace chutesim::cli {
 
+// One option of a verb. The verb's table of these drives parsing, the usage line and --help.
 struct OptionDecl {
-  std::string name;   // without the leading dashes
-  bool takes_value = false;
+  std::string name;        // without the leading dashes
+  std::string value_name;  // what the value is, as help shows it ("DIR", "N", "HZ"); empty for a flag
   std::string help;
   bool repeatable = false;  // may be given more than once (values()); else a repeat is an error
+  bool required = false;    // the verb needs it (shown without brackets in the usage line)
+  bool takesValue() const { return !value_name.empty(); }
+};
+
+// What a verb takes besides its options.
+enum class Operands { kNone, kOne, kOptionalOne, kOneOrMore };
+
+// A verb's whole interface: its operands, its option table (--help is added), and the text of its
+// help. parseVerb checks arguments against it; verbHelp writes the help from it.
+struct VerbSpec {
+  std::string name;     // "run"
+  std::string summary;  // one line, for `chutesim --help`
+  std::string operand;  // "SCENE", "DIR", as help and errors name it
+  Operands operands = Operands::kOne;
+  std::vector<OptionDecl> options;
+  std::string description;               // the paragraphs after the usage lines, as written
+  std::vector<std::string> other_forms;  // further usage lines, e.g. "chutesim render --from RUN_DIR --out FILE.mp4"
 };
 
 class Arguments {
@@ -38,7 +57,19 @@ struct UsageError {
   std::string message;
 };
 
-std::string optionsHelp(const std::vector<OptionDecl>& decls);
+// Parses `args` against the verb's table: unknown options, a repeat, a missing value, a missing
+// required option or a wrong count of operands is a UsageError. With --help, prints verbHelp to
+// stdout and returns nothing (the verb exits 0).
+std::optional<Arguments> parseVerb(const std::vector<std::string>& args, const VerbSpec& spec);
+// "usage: chutesim VERB ..." from the table (wrapped), the other forms, the description and one line
+// per option.
+std::string verbHelp(const VerbSpec& spec);
+
+// Options several verbs share, each written once.
+OptionDecl forceOption();    // --force: clear the tool's earlier files in the output folder first
+OptionDecl threadsOption();  // --threads T: worker threads
+// Groups of options one after another, for a table that takes a shared group.
+std::vector<OptionDecl> optionGroups(std::initializer_list<std::vector<OptionDecl>> groups);
 
 // The items of a comma-separated option value ("a,b" -> {"a", "b"}; "" -> {""}).
 std::vector<std::string> commaList(const std::string& text);

@@ -1,6 +1,6 @@
 // chutesim: capsule parachute deployment sandbox. Dispatches to the verbs; every input error ends
 // as one line on stderr and exit code 2, a numerical fault as exit code 3.
-#include <cstring>
+#include <optional>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -12,28 +12,23 @@
 
 namespace {
 
-struct Verb {
-  const char* name;
-  int (*fn)(const chutesim::cli::Args&);
-  const char* summary;
-};
+using chutesim::cli::Verb;
 
-constexpr Verb kVerbs[] = {
-    {"run", chutesim::cli::verbRun, "fly one case of a scene and write its time history, events and summary"},
-    {"info", chutesim::cli::verbInfo, "print quantities derived from a scene: trim, hang angle, descent, periods"},
-    {"validate", chutesim::cli::verbValidate, "check a scene and its assets and say what is wrong"},
-    {"mc", chutesim::cli::verbMc, "fly a Monte Carlo campaign: dispersed cases x strategies, paired"},
-    {"merge", chutesim::cli::verbMerge, "merge the folders of campaign shards, checking every case is there once"},
-    {"render", chutesim::cli::verbRender, "render a case (or two strategies side by side) to an MP4 video, offscreen"},
-    {"stress", chutesim::cli::verbStress, "sweep attitudes and rates at an event with riser lines: where and how hard risers touch"},
-    {"plot", chutesim::cli::verbPlot, "draw a campaign's figures and write its report.md"},
-    {"predict", chutesim::cli::verbPredict, "run the numeric predictor once from a given state (checks a decision by hand)"},
-    {"bench", chutesim::cli::verbBench, "measure the cost per physics step and the real-time factor"},
+// In the order `chutesim --help` lists them.
+const Verb kVerbs[] = {
+    {&chutesim::cli::kRunVerb, chutesim::cli::verbRun},         {&chutesim::cli::kInfoVerb, chutesim::cli::verbInfo},
+    {&chutesim::cli::kValidateVerb, chutesim::cli::verbValidate}, {&chutesim::cli::kMcVerb, chutesim::cli::verbMc},
+    {&chutesim::cli::kMergeVerb, chutesim::cli::verbMerge},     {&chutesim::cli::kRenderVerb, chutesim::cli::verbRender},
+    {&chutesim::cli::kStressVerb, chutesim::cli::verbStress},   {&chutesim::cli::kPlotVerb, chutesim::cli::verbPlot},
+    {&chutesim::cli::kPredictVerb, chutesim::cli::verbPredict}, {&chutesim::cli::kBenchVerb, chutesim::cli::verbBench},
 };
 
 void usage(std::ostream& out) {
   out << "usage: chutesim VERB [ARGS] (chutesim VERB --help for each)\n\nverbs:\n";
-  for (const Verb& v : kVerbs) out << "  " << v.name << std::string(10 - std::strlen(v.name), ' ') << v.summary << "\n";
+  for (const Verb& v : kVerbs) {
+    const std::string& name = v.spec->name;
+    out << "  " << name << std::string(name.size() < 10 ? 10 - name.size() : 1, ' ') << v.spec->summary << "\n";
+  }
 }
 
 }  // namespace
@@ -48,11 +43,12 @@ int main(int argc, char** argv) {
     return 0;
   }
   const std::string verb = argv[1];
-  const chutesim::cli::Args args(argv + 2, argv + argc);
+  const std::vector<std::string> args(argv + 2, argv + argc);
   for (const Verb& v : kVerbs) {
-    if (verb != v.name) continue;
+    if (verb != v.spec->name) continue;
     try {
-      return v.fn(args);
+      const std::optional<chutesim::cli::Arguments> parsed = chutesim::cli::parseVerb(args, *v.spec);
+      return parsed ? v.run(*parsed) : 0;  // nothing parsed: --help was answered
     } catch (const chutesim::InputError& e) {
       std::cerr << "chutesim: " << e.what() << "\n";
       return chutesim::kExitInputError;

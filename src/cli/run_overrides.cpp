@@ -21,6 +21,15 @@ double number(const Arguments& args, const std::string& name) {
 
 }  // namespace
 
+std::vector<OptionDecl> runOverrideOptions() {
+  return {
+      {"strategy", "S", "release strategy: time, baseline, modified, predictor, oracle (default: the scene's)"},
+      {"rate", "HZ", "flight-software rate in Hz (default: the scene's, 40)"},
+      {"latency", "S", "release latency in s, command to cutters (default: the scene's, 0.07)"},
+      {"nav", "perfect|wind-unaware", "navigation (default: the scene's)"},
+  };
+}
+
 void applyRunOverrides(const Arguments& args, ScenarioSpec& scene) {
   if (const auto s = args.value("strategy")) {
     requireStrategyName(*s, "--strategy");

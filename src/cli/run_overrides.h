@@ -6,6 +6,9 @@
 
 namespace chutesim::cli {
 
+// --strategy, --rate, --latency and --nav, the options applyRunOverrides reads.
+std::vector<OptionDecl> runOverrideOptions();
+
 void applyRunOverrides(const Arguments& args, ScenarioSpec& scene);
 
 }  // namespace chutesim::cli

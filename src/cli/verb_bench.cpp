@@ -131,36 +131,36 @@ int benchRender(const std::string& path, int width, int height, int msaa) {
   return 0;
 }
 
+
+
 }  // namespace
 
-int verbBench(const Args& args) {
-  const std::vector<OptionDecl> decls = {
-      {"repeats", true, "runs to take the best of (default 3)"},
-      {"campaign", true, "SCENE: benchmark a Monte Carlo campaign of this scene instead"},
-      {"cases", true, "with --campaign: cases (default 100)"},
-      {"threads", true, "with --campaign: comma-separated thread counts to compare (default 1,2)"},
-      {"render", false, "benchmark rendering and encoding instead: 10 s of SCENE at 30 fps"},
-      {"stress", true, "SCENE: benchmark a riser-contact scene: its riser lines against two-point risers, per step"},
-      {"width", true, "with --render: frame width (default 1280)"},
-      {"height", true, "with --render: frame height (default 720)"},
-      {"msaa", true, "with --render: antialiasing samples (default 4)"},
-      {"help", false, "this text"},
-  };
-  const Arguments a(args, decls);
-  if (a.has("help")) {
-    std::cout << "usage: chutesim bench [SCENE] [--repeats N]\n"
-                 "       chutesim bench --campaign SCENE [--cases N] [--threads LIST]\n"
-                 "       chutesim bench --stress SCENE [--repeats N]\n"
-                 "       chutesim bench --render [SCENE] [--width W --height H]\n\n"
-                 "Flies SCENE (default scenes/drogue_failure.xml) without recording and prints the cost per\n"
-                 "physics step, the real-time factor, and the ratio to a bare Bullet world with the same\n"
-                 "bodies. Build Release for meaningful figures.\n\n"
-                 "With --campaign SCENE, flies a campaign of SCENE's dispersed cases by the four strategies at\n"
-                 "each thread count and prints cases per second, the cost per physics step against a bare\n"
-                 "Bullet world, the shared ride's saving and the speed-up between thread counts.\n\n"
-              << optionsHelp(decls);
-    return 0;
-  }
+const VerbSpec kBenchVerb{
+    "bench", "measure the cost per physics step and the real-time factor",
+    "SCENE", Operands::kOptionalOne,
+    {
+        {"repeats", "N", "runs to take the best of (default 3)"},
+        {"campaign", "SCENE", "benchmark a Monte Carlo campaign of this scene instead"},
+        {"cases", "N", "with --campaign: cases (default 100)"},
+        {"threads", "LIST", "with --campaign: comma-separated thread counts to compare (default 1,2)"},
+        {"stress", "SCENE", "benchmark a riser-contact scene: its riser lines against two-point risers, per step"},
+        {"render", "", "benchmark rendering and encoding instead: 10 s of SCENE at 30 fps"},
+        {"width", "W", "with --render: frame width (default 1280)"},
+        {"height", "H", "with --render: frame height (default 720)"},
+        {"msaa", "N", "with --render: antialiasing samples (default 4)"},
+    },
+    "Flies SCENE (default scenes/drogue_failure.xml) without recording and prints the cost per\n"
+    "physics step, the real-time factor, and the ratio to a bare Bullet world with the same\n"
+    "bodies. Build Release for meaningful figures.\n"
+    "\n"
+    "With --campaign SCENE, flies a campaign of SCENE's dispersed cases by the four strategies at\n"
+    "each thread count and prints cases per second, the cost per physics step against a bare\n"
+    "Bullet world, the shared ride's saving and the speed-up between thread counts.\n",
+    {"chutesim bench --campaign SCENE [--cases N] [--threads LIST]",
+     "chutesim bench --stress SCENE [--repeats N]",
+     "chutesim bench --render [SCENE] [--width W --height H] [--msaa N]"}};
+
+int verbBench(const Arguments& a) {
   if (a.has("campaign")) return benchCampaign(a);
   const int repeats = static_cast<int>(a.boundedValue("repeats", 3, 1, 1000));
   if (a.has("stress")) return benchStress(*a.value("stress"), repeats);

@@ -12,21 +12,16 @@
 
 namespace chutesim::cli {
 
-int verbInfo(const Args& args) {
-  const std::vector<OptionDecl> decls = {
-      {"json", false, "print one JSON object instead of a table"},
-      {"help", false, "this text"},
-  };
-  const Arguments a(args, decls);
-  if (a.has("help")) {
-    std::cout << "usage: chutesim info SCENE [--json]\n\n"
-                 "Prints what the scene implies without flying it: free-flight trim and static stability\n"
-                 "limits from the aero tables, the hang equilibrium and steady descent under the deployed\n"
-                 "drogues at the window-opening altitude, and the closed-form periods of eq. 25-26.\n\n"
-              << optionsHelp(decls);
-    return 0;
-  }
-  if (a.positional().size() != 1) throw UsageError{"needs exactly one SCENE"};
+const VerbSpec kInfoVerb{
+    "info", "print quantities derived from a scene: trim, hang angle, descent, periods",
+    "SCENE", Operands::kOne,
+    {{"json", "", "print one JSON object instead of a table"}},
+    "Prints what the scene implies without flying it: free-flight trim and static stability\n"
+    "limits from the aero tables, the hang equilibrium and steady descent under the deployed\n"
+    "drogues at the window-opening altitude, and the closed-form periods of eq. 25-26.\n",
+    {}};
+
+int verbInfo(const Arguments& a) {
   const Model model = buildModel(readScenario(a.positional()[0]));
   const DerivedQuantities& d = model.derived;
   struct Row {

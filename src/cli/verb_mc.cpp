@@ -50,38 +50,35 @@ void shard(const std::string& text, int* k, int* n) {
   }
 }
 
+
+
 }  // namespace
 
-int verbMc(const Args& args) {
-  const std::vector<OptionDecl> decls = {
-      {"cases", true, "number of dispersed cases (all shards together)"},
-      {"strategies", true, "comma-separated: time,baseline,modified,predictor[,oracle] (default: the first four)"},
-      {"threads", true, "worker threads (default: the cores of the machine)"},
-      {"out", true, "campaign folder (default out/mc): cases.csv, failures.csv, summary.json"},
-      {"shard", true, "K/N: fly only the cases with index mod N == K (0-based), for clusters"},
-      {"force", false, "clear the tool's earlier files in the output folder first (else such a folder is refused)"},
-      {"resume", false, "keep the finished rows of an interrupted run in --out and fly the rest"},
-      {"seed", true, "campaign seed (default 1): case k's dispersions are drawn from (seed, k, path)"},
-      {"render-worst", true, "K: then render the K rows of lowest min total AoA to DIR/render/case_N_<strategy>.mp4"},
-      {"help", false, "this text"},
-  };
-  const Arguments a(args, decls);
-  if (a.has("help")) {
-    std::cout << "usage: chutesim mc SCENE --cases N [--strategies LIST] [--threads T] [--out DIR] [--shard K/N]\n"
-                 "                   [--resume | --force] [--seed S] [--render-worst K]\n\n"
-                 "Flies N dispersed cases of SCENE (its <dispersion> elements), each by every strategy on the\n"
-                 "same dispersed case. Rows are appended to DIR/cases.csv as they finish; failed cases go to\n"
-                 "DIR/failures.csv and the campaign goes on; DIR/summary.json and the printed table give, per\n"
-                 "strategy, the count below 90 deg total AoA with its exact 95 % interval, percentiles, attitude\n"
-                 "at bag extraction, and paired exact McNemar tests; for a scene with <sequence end=\"splashdown\">\n"
-                 "also the landing speed percentiles and the landing point's mean, covariance and 3-sigma\n"
-                 "ellipse. Merge shards with chutesim merge.\n\n"
-              << optionsHelp(decls);
-    return 0;
-  }
-  if (a.positional().size() != 1) throw UsageError{"needs exactly one SCENE"};
+const VerbSpec kMcVerb{
+    "mc", "fly a Monte Carlo campaign: dispersed cases x strategies, paired",
+    "SCENE", Operands::kOne,
+    {
+        {"cases", "N", "number of dispersed cases (all shards together)", false, true},
+        {"strategies", "LIST", "comma-separated: time,baseline,modified,predictor[,oracle] (default: the first four)"},
+        threadsOption(),
+        {"out", "DIR", "campaign folder (default out/mc): cases.csv, failures.csv, summary.json"},
+        {"shard", "K/N", "fly only the cases with index mod N == K (0-based), for clusters"},
+        {"resume", "", "keep the finished rows of an interrupted run in --out and fly the rest"},
+        forceOption(),
+        {"seed", "S", "campaign seed (default 1): case k's dispersions are drawn from (seed, k, path)"},
+        {"render-worst", "K", "then render the K rows of lowest min total AoA to DIR/render/case_N_<strategy>.mp4"},
+    },
+    "Flies N dispersed cases of SCENE (its <dispersion> elements), each by every strategy on the\n"
+    "same dispersed case. Rows are appended to DIR/cases.csv as they finish; failed cases go to\n"
+    "DIR/failures.csv and the campaign goes on; DIR/summary.json and the printed table give, per\n"
+    "strategy, the count below 90 deg total AoA with its exact 95 % interval, percentiles, attitude\n"
+    "at bag extraction, and paired exact McNemar tests; for a scene with <sequence end=\"splashdown\">\n"
+    "also the landing speed percentiles and the landing point's mean, covariance and 3-sigma\n"
+    "ellipse. Merge shards with chutesim merge.\n",
+    {}};
+
+int verbMc(const Arguments& a) {
   mc::CampaignOptions o;
-  if (!a.has("cases")) throw UsageError{"needs --cases N"};
   o.cases = static_cast<long>(a.boundedValue("cases", 0, 1, 10000000));
   if (const auto s = a.value("strategies")) o.strategies = strategyList(*s);
   o.threads = static_cast<int>(a.boundedValue("threads", std::clamp(std::thread::hardware_concurrency(), 1u, 256u), 1, 256));

@@ -22,26 +22,22 @@
 
 namespace chutesim::cli {
 
-int verbMerge(const Args& args) {
-  const std::vector<OptionDecl> decls = {
-      {"out", true, "folder of the merged campaign"},
-      {"force", false, "clear the tool's earlier files in the output folder first (else such a folder is refused)"},
-      {"cases", true, "cases the campaign should have (default: its campaign.json's)"},
-      {"help", false, "this text"},
-  };
-  const Arguments a(args, decls);
-  if (a.has("help")) {
-    std::cout << "usage: chutesim merge DIR... --out DIR [--cases N] [--force]\n\n"
-                 "Merges the cases.csv and failures.csv of campaign shards into one folder, sorted by case and\n"
-                 "strategy, and writes its summary.json. The shards must be of one campaign (their campaign.json\n"
-                 "agree but for the shard). Every (case, strategy) must be present exactly once: duplicates are\n"
-                 "an error, and gaps are listed (exit code 1).\n\n"
-              << optionsHelp(decls);
-    return 0;
-  }
-  if (a.positional().empty()) throw UsageError{"needs at least one campaign DIR"};
-  const auto out_dir = a.value("out");
-  if (!out_dir) throw UsageError{"needs --out DIR"};
+const VerbSpec kMergeVerb{
+    "merge", "merge the folders of campaign shards, checking every case is there once",
+    "DIR", Operands::kOneOrMore,
+    {
+        {"out", "DIR", "folder of the merged campaign", false, true},
+        {"cases", "N", "cases the campaign should have (default: its campaign.json's)"},
+        forceOption(),
+    },
+    "Merges the cases.csv and failures.csv of campaign shards (the DIRs) into one folder, sorted by\n"
+    "case and strategy, and writes its summary.json. The shards must be of one campaign (their\n"
+    "campaign.json agree but for the shard). Every (case, strategy) must be present exactly once:\n"
+    "duplicates are an error, and gaps are listed (exit code 1).\n",
+    {}};
+
+int verbMerge(const Arguments& a) {
+  const auto out_dir = a.value("out");  // required (kSpec)
   namespace fs = std::filesystem;
   std::string header;
   std::map<std::pair<long, std::string>, std::string> rows;

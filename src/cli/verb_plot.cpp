@@ -61,28 +61,25 @@ long chooseCase(const std::string& cases_csv, const std::vector<std::string>& st
   return best;
 }
 
+
+
 }  // namespace
 
-int verbPlot(const Args& args) {
-  const std::vector<OptionDecl> decls = {
-      {"case", true, "the case whose time histories are drawn (default: the largest predictor gain over baseline)"},
-      {"help", false, "this text"},
-  };
-  const Arguments a(args, decls);
-  if (a.has("help")) {
-    std::cout << "usage: chutesim plot DIR [--case N]\n\n"
-                 "Draws the figures of the campaign folder DIR into DIR/plots and writes DIR/report.md with\n"
-                 "them and the summary table: min total AoA histograms and densities per strategy (paper\n"
-                 "figures 16 and 18), alpha against beta at bag extraction (figure 17), min total AoA against\n"
-                 "every dispersed input, for splashdown scenes the landing points with each strategy's mean\n"
-                 "and 3-sigma ellipse, and for one case flown again with its time history: the predictor's\n"
-                 "energy and time to go (figure 15), the RSS and pitch-rate percentages (figures 10 and 12),\n"
-                 "and the phase planes with the release point (figures 9 and 11). Needs python3 with\n"
-                 "matplotlib, numpy and scipy (Debian: python3-matplotlib python3-scipy).\n\n"
-              << optionsHelp(decls);
-    return 0;
-  }
-  if (a.positional().size() != 1) throw UsageError{"needs exactly one campaign DIR"};
+const VerbSpec kPlotVerb{
+    "plot", "draw a campaign's figures and write its report.md",
+    "DIR", Operands::kOne,
+    {{"case", "N", "the case whose time histories are drawn (default: the largest predictor gain over baseline)"}},
+    "Draws the figures of the campaign folder DIR into DIR/plots and writes DIR/report.md with\n"
+    "them and the summary table: min total AoA histograms and densities per strategy (paper\n"
+    "figures 16 and 18), alpha against beta at bag extraction (figure 17), min total AoA against\n"
+    "every dispersed input, for splashdown scenes the landing points with each strategy's mean\n"
+    "and 3-sigma ellipse, and for one case flown again with its time history: the predictor's\n"
+    "energy and time to go (figure 15), the RSS and pitch-rate percentages (figures 10 and 12),\n"
+    "and the phase planes with the release point (figures 9 and 11). Needs python3 with\n"
+    "matplotlib, numpy and scipy (Debian: python3-matplotlib python3-scipy).\n",
+    {}};
+
+int verbPlot(const Arguments& a) {
   const fs::path dir = a.positional()[0];
   const mc::CampaignManifest manifest = mc::readManifest((dir / "campaign.json").string());
   const std::string cases_csv = (dir / "cases.csv").string();

@@ -55,31 +55,29 @@ void collect(void* context, const sdr::PredictedPoint& point) {
   static_cast<std::vector<sdr::PredictedPoint>*>(context)->push_back(point);
 }
 
+
+
 }  // namespace
 
-int verbPredict(const Args& args) {
-  const std::vector<OptionDecl> decls = {
-      {"alpha", true, "angle of attack, deg"},
-      {"beta", true, "sideslip, deg"},
-      {"rates", true, "body rates P,Q,R, deg/s"},
-      {"qbar", true, "dynamic pressure, Pa"},
-      {"vinf", true, "freestream speed, m/s"},
-      {"window", true, "time left in the release window, s"},
-      {"curve", true, "write the predicted trajectory as CSV to this file"},
-      {"help", false, "this text"},
-  };
-  const Arguments a(args, decls);
-  if (a.has("help")) {
-    std::cout << "usage: chutesim predict SCENE --alpha DEG --beta DEG --rates P,Q,R --qbar PA --vinf MPS\n"
-                 "                        --window S [--curve FILE]\n\n"
-                 "Runs the numeric predictor once from that navigated state with the scene's vehicle (the\n"
-                 "parameters the flight software would get) and prints one JSON object: t_go_s,\n"
-                 "energy_now_J, energy_min_J, steps. --curve writes t_s, alpha_deg, beta_deg, p_dps, q_dps,\n"
-                 "r_dps, energy_J along the prediction (t_s from the release command).\n\n"
-              << optionsHelp(decls);
-    return 0;
-  }
-  if (a.positional().size() != 1) throw UsageError{"needs exactly one SCENE"};
+const VerbSpec kPredictVerb{
+    "predict", "run the numeric predictor once from a given state (checks a decision by hand)",
+    "SCENE", Operands::kOne,
+    {
+        {"alpha", "DEG", "angle of attack, deg", false, true},
+        {"beta", "DEG", "sideslip, deg", false, true},
+        {"rates", "P,Q,R", "body rates, deg/s", false, true},
+        {"qbar", "PA", "dynamic pressure, Pa", false, true},
+        {"vinf", "MPS", "freestream speed, m/s", false, true},
+        {"window", "S", "time left in the release window, s", false, true},
+        {"curve", "FILE", "write the predicted trajectory as CSV to this file"},
+    },
+    "Runs the numeric predictor once from that navigated state with the scene's vehicle (the\n"
+    "parameters the flight software would get) and prints one JSON object: t_go_s,\n"
+    "energy_now_J, energy_min_J, steps. --curve writes t_s, alpha_deg, beta_deg, p_dps, q_dps,\n"
+    "r_dps, energy_J along the prediction (t_s from the release command).\n",
+    {}};
+
+int verbPredict(const Arguments& a) {
   const Model model = buildModel(readScenario(a.positional()[0]));
   const sdr::PredictorParams params = predictorParams(model);
   const Vec3 w = rates(a) * kDegToRad;

@@ -42,43 +42,40 @@ std::vector<std::string> twoStrategies(const std::string& text) {
   return two;
 }
 
+
+
 }  // namespace
 
-int verbRender(const Args& args) {
-  const std::vector<OptionDecl> decls = {
-      {"case", true, "fly case N of the campaign SCENE (its dispersions drawn as `chutesim mc` draws them)"},
-      {"seed", true, "seed of the case (default 1); with --case, the campaign's seed"},
-      {"strategy", true, "release strategy: time, baseline, modified, predictor, oracle (default: the scene's)"},
-      {"compare", false, "render the same case released by two strategies side by side (with --strategies A,B)"},
-      {"strategies", true, "with --compare: the two strategies, e.g. baseline,predictor"},
-      {"from", true, "render a recorded run folder (chutesim run --snapshots) instead of flying SCENE"},
-      {"out", true, "the video, H.264 MP4 (required unless --frames)"},
-      {"frames", true, "also write every frame as a PNG into this folder"},
-      {"force", false, "clear the tool's earlier files in the output folder first (else such a folder is refused)"},
-      {"width", true, "frame width in pixels, even (default 1280)"},
-      {"height", true, "frame height in pixels, even (default 720)"},
-      {"fps", true, "frames per second (default 30)"},
-      {"msaa", true, "antialiasing samples per pixel, 0 (none, about twice as fast) to 8 (default 4)"},
-      {"camera", true, "chase (follows the capsule), side (a fixed side view) or wide (the whole cluster); default chase"},
-      {"start", true, "first frame's time in s (default: 4 s before the window opens)"},
-      {"end", true, "last frame's time in s (default: 12 s after the release)"},
-      {"help", false, "this text"},
-  };
-  const Arguments a(args, decls);
-  if (a.has("help")) {
-    std::cout << "usage: chutesim render SCENE [--case N] [--seed S] [--strategy S] --out FILE.mp4\n"
-                 "                       [--width W --height H --fps F] [--frames DIR] [--camera chase|side|wide]\n"
-                 "                       [--start S] [--end S] [--msaa N] [--force]\n"
-                 "       chutesim render --compare SCENE --case N --strategies A,B --out FILE.mp4 ...\n"
-                 "       chutesim render --from RUN_DIR --out FILE.mp4 ...\n\n"
-                 "Renders a case offscreen (OSMesa, no GPU) and encodes it with ffmpeg: the capsule, canopies\n"
-                 "scaled by their inflation, risers coloured by tension and slack when slack, sky and sea, and a\n"
-                 "HUD with time, phase, altitude, speed, total AoA (number and dial), body rates, the strategy,\n"
-                 "the window and release, and APEX FORWARD when total AoA is below 90 deg. --compare flies the\n"
-                 "same dispersed case with two strategies and shows them side by side on a common clock.\n\n"
-              << optionsHelp(decls);
-    return 0;
-  }
+const VerbSpec kRenderVerb{
+    "render", "render a case (or two strategies side by side) to an MP4 video, offscreen",
+    "SCENE", Operands::kOptionalOne,
+    optionGroups({
+        {{"out", "FILE.mp4", "the video, H.264 MP4 (required unless --frames)"},
+         {"case", "N", "fly case N of the campaign SCENE (its dispersions drawn as `chutesim mc` draws them)"},
+         {"seed", "S", "seed of the case (default 1); with --case, the campaign's seed"}},
+        runOverrideOptions(),
+        {{"compare", "", "render the same case released by two strategies side by side (with --strategies A,B)"},
+         {"strategies", "A,B", "with --compare: the two strategies, e.g. baseline,predictor"},
+         {"from", "RUN_DIR", "render a recorded run folder (chutesim run --snapshots) instead of flying SCENE"},
+         {"frames", "DIR", "also write every frame as a PNG into this folder"},
+         {"width", "W", "frame width in pixels, even (default 1280)"},
+         {"height", "H", "frame height in pixels, even (default 720)"},
+         {"fps", "F", "frames per second (default 30)"},
+         {"msaa", "N", "antialiasing samples per pixel, 0 (none, about twice as fast) to 8 (default 4)"},
+         {"camera", "chase|side|wide", "chase follows the capsule, side is a fixed side view, wide shows the whole cluster (default chase)"},
+         {"start", "S", "first frame's time in s (default: 4 s before the window opens)"},
+         {"end", "S", "last frame's time in s (default: 12 s after the release)"},
+         forceOption()},
+    }),
+    "Renders a case offscreen (OSMesa, no GPU) and encodes it with ffmpeg: the capsule, canopies\n"
+    "scaled by their inflation, risers coloured by tension and slack when slack, sky and sea, and a\n"
+    "HUD with time, phase, altitude, speed, total AoA (number and dial), body rates, the strategy,\n"
+    "the window and release, and APEX FORWARD when total AoA is below 90 deg. --compare flies the\n"
+    "same dispersed case with two strategies and shows them side by side on a common clock.\n",
+    {"chutesim render --compare SCENE --case N --strategies A,B --out FILE.mp4 ...",
+     "chutesim render --from RUN_DIR --out FILE.mp4 ..."}};
+
+int verbRender(const Arguments& a) {
   VideoJob job;
   job.out = a.value("out").value_or("");
   job.frames_dir = a.value("frames").value_or("");
@@ -101,6 +98,10 @@ int verbRender(const Args& args) {
   std::vector<RecordedRun> runs;
   if (const auto from = a.value("from")) {
     if (!a.positional().empty() || a.has("compare")) throw UsageError{"--from takes no SCENE and no --compare"};
+    // A recorded run is drawn as it was flown: what would change the flight is refused, not ignored.
+    for (const char* flight : {"case", "seed", "strategy", "strategies", "rate", "latency", "nav"}) {
+      if (a.has(flight)) throw UsageError{std::string("--from draws a recorded run; --") + flight + " would fly another"};
+    }
     runs.push_back(loadRecordedRun(*from));
   } else {
     if (a.positional().size() != 1) throw UsageError{"needs exactly one SCENE (or --from RUN_DIR)"};

@@ -22,30 +22,23 @@
 
 namespace chutesim::cli {
 
-int verbRun(const Args& args) {
-  const std::vector<OptionDecl> decls = {
-      {"out", true, "output folder (default out/run): timeseries.csv, events.csv, summary.json"},
-      {"force", false, "clear the tool's earlier files in the output folder first (else such a folder is refused)"},
-      {"seed", true, "seed of the case's random streams (turbulence), default 1; with --case, the campaign's seed"},
-      {"case", true, "fly case N of the campaign SCENE exactly as `chutesim mc` flies it: its dispersions drawn"},
-      {"strategy", true, "release strategy: time, baseline, modified, predictor, oracle (default: the scene's)"},
-      {"rate", true, "flight-software rate in Hz (default: the scene's, 40)"},
-      {"latency", true, "release latency in s, command to cutters (default: the scene's, 0.07)"},
-      {"nav", true, "navigation: perfect or wind-unaware (default: the scene's)"},
-      {"snapshots", false, "also write DIR/snapshots.csv, the renderer's input (chutesim render --from DIR)"},
-      {"help", false, "this text"},
-  };
-  const Arguments a(args, decls);
-  if (a.has("help")) {
-    std::cout << "usage: chutesim run SCENE [--out DIR] [--seed N] [--case N] [--strategy S] [--rate HZ]\n"
-                 "                    [--latency S] [--nav perfect|wind-unaware] [--snapshots] [--force]\n\n"
-                 "Flies one case of SCENE from drogue deployment to 20 s (or the scene's run_after_release)\n"
-                 "after the drogue release, or with <sequence end=\"splashdown\"> on to the surface (landing\n"
-                 "time, speeds and point), prints a summary table and writes the run's files.\n\n"
-              << optionsHelp(decls);
-    return 0;
-  }
-  if (a.positional().size() != 1) throw UsageError{"needs exactly one SCENE"};
+const VerbSpec kRunVerb{
+    "run", "fly one case of a scene and write its time history, events and summary",
+    "SCENE", Operands::kOne,
+    optionGroups({
+        {{"out", "DIR", "output folder (default out/run): timeseries.csv, events.csv, summary.json"},
+         {"seed", "N", "seed of the case's random streams (turbulence), default 1; with --case, the campaign's seed"},
+         {"case", "N", "fly case N of the campaign SCENE exactly as `chutesim mc` flies it: its dispersions drawn"}},
+        runOverrideOptions(),
+        {{"snapshots", "", "also write DIR/snapshots.csv, the renderer's input (chutesim render --from DIR)"},
+         forceOption()},
+    }),
+    "Flies one case of SCENE from drogue deployment to 20 s (or the scene's run_after_release)\n"
+    "after the drogue release, or with <sequence end=\"splashdown\"> on to the surface (landing\n"
+    "time, speeds and point), prints a summary table and writes the run's files.\n",
+    {}};
+
+int verbRun(const Arguments& a) {
   ScenarioSpec scene = readScenario(a.positional()[0]);
   RunOptions options;
   options.seed = a.unsignedValue("seed", 1);

@@ -30,34 +30,32 @@ std::string stressPlotScript() {
   return std::string(CHUTESIM_TOOLS_DIR) + "/plot_stress.py";
 }
 
+
+
 }  // namespace
 
-int verbStress(const Args& args) {
-  const std::vector<OptionDecl> decls = {
-      {"grid", true, "NAME=lo:hi:step or NAME=v1,v2,...; NAME: alpha_deg beta_deg p_dps q_dps r_dps (repeat for more axes)", true},
-      {"event", true, "when the grid's state is imposed: start, drogue_mortar, drogue_line_stretch, release, bag_extraction, main_line_stretch (default: the scene's <impose>, else release)"},
-      {"cases", true, "dispersed cases per grid point (default 1; case k is the same draw at every point)"},
-      {"seed", true, "sweep seed (default 1)"},
-      {"threads", true, "worker threads (default: the cores of the machine)"},
-      {"out", true, "sweep folder (default out/stress)"},
-      {"force", false, "clear the tool's earlier files in the output folder first (else such a folder is refused)"},
-      {"resume", false, "keep the finished runs of an interrupted sweep in --out and fly the rest"},
-      {"no-plots", false, "write the CSV files only (no Python)"},
-      {"help", false, "this text"},
-  };
-  const Arguments a(args, decls);
-  if (a.has("help")) {
-    std::cout << "usage: chutesim stress SCENE --grid NAME=lo:hi:step [--grid ...] [--event E] [--cases N]\n"
-                 "                       [--seed S] [--threads T] [--out DIR] [--resume | --force] [--no-plots]\n\n"
-                 "Sweeps the capsule's attitude and rates, imposed at EVENT, over a grid, with the scene's riser\n"
-                 "lines (<riser><line/></riser>) touching the capsule. Each grid point flies N cases dispersed as\n"
-                 "in a campaign. DIR gets stress.json, runs.csv (one row per point and case), contacts.csv (one\n"
-                 "row per contact interval: riser, node, zone, place on the capsule, peak normal force, slide,\n"
-                 "damage), grid.csv (per point) and plots/contact_map.png, plots/damage_grid.png.\n\n"
-              << optionsHelp(decls);
-    return 0;
-  }
-  if (a.positional().size() != 1) throw UsageError{"needs exactly one SCENE"};
+const VerbSpec kStressVerb{
+    "stress", "sweep attitudes and rates at an event with riser lines: where and how hard risers touch",
+    "SCENE", Operands::kOne,
+    {
+        {"grid", "NAME=lo:hi:step", "or NAME=v1,v2,...; NAME: alpha_deg beta_deg p_dps q_dps r_dps (repeat for more axes)", true},
+        {"event", "E", "when the grid's state is imposed: start, drogue_mortar, drogue_line_stretch, release, bag_extraction, main_line_stretch (default: the scene's <impose>, else release)"},
+        {"cases", "N", "dispersed cases per grid point (default 1; case k is the same draw at every point)"},
+        {"seed", "S", "sweep seed (default 1)"},
+        threadsOption(),
+        {"out", "DIR", "sweep folder (default out/stress)"},
+        {"resume", "", "keep the finished runs of an interrupted sweep in --out and fly the rest"},
+        forceOption(),
+        {"no-plots", "", "write the CSV files only (no Python)"},
+    },
+    "Sweeps the capsule's attitude and rates, imposed at EVENT, over a grid, with the scene's riser\n"
+    "lines (<riser><line/></riser>) touching the capsule. Each grid point flies N cases dispersed as\n"
+    "in a campaign. DIR gets stress.json, runs.csv (one row per point and case), contacts.csv (one\n"
+    "row per contact interval: riser, node, zone, place on the capsule, peak normal force, slide,\n"
+    "damage), grid.csv (per point) and plots/contact_map.png, plots/damage_grid.png.\n",
+    {}};
+
+int verbStress(const Arguments& a) {
   mc::StressOptions o;
   try {
     for (const std::string& g : a.values("grid")) o.grid.push_back(mc::parseGridAxis(g));

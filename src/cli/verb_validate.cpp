@@ -9,17 +9,15 @@
 
 namespace chutesim::cli {
 
-int verbValidate(const Args& args) {
-  const std::vector<OptionDecl> decls = {{"help", false, "this text"}};
-  const Arguments a(args, decls);
-  if (a.has("help")) {
-    std::cout << "usage: chutesim validate SCENE...\n\n"
-                 "Reads each scene with its includes, checks every element, attribute, unit and range, and\n"
-                 "loads its aero tables and mesh. Prints 'ok' or the first error as file:line: <element>: ...\n\n"
-              << optionsHelp(decls);
-    return 0;
-  }
-  if (a.positional().empty()) throw UsageError{"needs at least one SCENE"};
+const VerbSpec kValidateVerb{
+    "validate", "check a scene and its assets and say what is wrong",
+    "SCENE", Operands::kOneOrMore,
+    {},
+    "Reads each scene with its includes, checks every element, attribute, unit and range, and\n"
+    "loads its aero tables and mesh. Prints 'ok' or the first error as file:line: <element>: ...\n",
+    {}};
+
+int verbValidate(const Arguments& a) {
   int status = 0;
   for (const std::string& path : a.positional()) {
     try {

@@ -1,21 +1,27 @@
 #pragma once
-// The verbs of `chutesim`. Each takes its arguments (after the verb) and returns the exit code.
-#include <string>
-#include <vector>
+// The verbs of `chutesim`. Each is its table (VerbSpec: operands, options, help) and the function
+// that runs on the arguments parsed by that table (main.cpp parses them and answers --help).
+#include "cli/arguments.h"
 
 namespace chutesim::cli {
 
-using Args = std::vector<std::string>;
+struct Verb {
+  const VerbSpec* spec;
+  int (*run)(const Arguments& args);  // returns the exit code
+};
 
-int verbRun(const Args& args);
-int verbInfo(const Args& args);
-int verbValidate(const Args& args);
-int verbBench(const Args& args);
-int verbPredict(const Args& args);
-int verbMc(const Args& args);
-int verbMerge(const Args& args);
-int verbPlot(const Args& args);
-int verbRender(const Args& args);
-int verbStress(const Args& args);
+extern const VerbSpec kRunVerb, kInfoVerb, kValidateVerb, kMcVerb, kMergeVerb, kRenderVerb, kStressVerb, kPlotVerb,
+    kPredictVerb, kBenchVerb;
+
+int verbRun(const Arguments& args);
+int verbInfo(const Arguments& args);
+int verbValidate(const Arguments& args);
+int verbBench(const Arguments& args);
+int verbPredict(const Arguments& args);
+int verbMc(const Arguments& args);
+int verbMerge(const Arguments& args);
+int verbPlot(const Arguments& args);
+int verbRender(const Arguments& args);
+int verbStress(const Arguments& args);
 
 }  // namespace chutesim::cli

@@ -188,9 +188,24 @@ p = run("predict", "scenes/nominal.xml", "--alpha", "150", "--beta", "0", "--rat
 check(p.returncode == 1 and "nan" not in p.stdout and "not finite" in p.stderr,
       f"predict with overflowing rates is refused, no nan printed: exit {p.returncode}, {p.stdout.strip()[:80]}")
 
-for verb in ("run", "info", "validate", "bench", "predict", "mc", "merge", "plot"):
+# Each verb's help comes from its one option table: every option listed below is in the usage
+# lines too, with a value name (SCENE, N, HZ), never a bare VALUE.
+import re
+for verb in ("run", "info", "validate", "bench", "predict", "mc", "merge", "plot", "render", "stress"):
     h = run(verb, "--help")
     check(h.returncode == 0 and "usage: chutesim " + verb in h.stdout, f"{verb} --help")
+    usage, _, rest = h.stdout.partition("\n\n")
+    listed = re.findall(r"^  --([a-z-]+)", h.stdout, re.M)
+    check("VALUE" not in h.stdout, f"{verb} --help names its values")
+    missing = [o for o in listed if o != "help" and "--" + o not in usage]
+    check(listed and not missing, f"{verb} --help: every listed option is in the usage lines (missing: {missing})")
+# A required option is named when it is missing; an operand count is checked.
+r = run("mc", "scenes/nominal.xml")
+check(r.returncode == 2 and "needs --cases N" in r.stderr, "mc without --cases names it: " + r.stderr.strip())
+r = run("bench", "scenes/nominal.xml", "scenes/nominal.xml")
+check(r.returncode == 2 and "at most one SCENE" in r.stderr, "bench with two scenes is refused: " + r.stderr.strip())
+r = run("render", "--from", work, "--seed", "3", "--out", os.path.join(work, "x.mp4"))
+check(r.returncode == 2 and "--seed" in r.stderr, "render --from refuses an option that would fly another run: " + r.stderr.strip())
 
 print(f"cli: {len(failures)} failed" if failures else "cli: all checks passed")
 sys.exit(1 if failures else 0)
