@@ -58,3 +58,11 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/write_faults_work)
 add_test(NAME campaign_inputs
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_campaign_inputs.py
                  $<TARGET_FILE:chutesim> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/campaign_inputs_work)
+
+# Reference check cases (JSBSim's RunCheckCases idea): shipped scenes flown and compared per column
+# with tests/reference/*.csv within the tolerances tools/reference_cases.py states and measures.
+add_test(NAME reference_cases
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/reference_cases.py $<TARGET_FILE:chutesim>)
+
+# The module graph on every #include (docs/architecture.md): header-only edges the link cannot see.
+add_test(NAME module_graph COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_module_graph.py ${PROJECT_SOURCE_DIR})
