@@ -144,7 +144,7 @@ void Renderer::drawView(const Snapshot& snapshot, const RunLabel& label, const C
   glDepthMask(GL_TRUE);
   glClear(GL_DEPTH_BUFFER_BIT);
   const CameraPose pose = placeCamera(snapshot, camera, static_cast<double>(w) / h);
-  im.scene->draw(snapshot, pose, x0, gl_y, w, h, SceneParts{options.capsule, options.canopies, options.risers});
+  im.scene->draw(snapshot, pose, x0, gl_y, w, h, options.parts);
   if (options.hud) im.hud->draw(snapshot, label, w, h);
   glDisable(GL_SCISSOR_TEST);
 }

@@ -17,16 +17,15 @@
 #include "render/font_atlas.h"
 #include "render/image.h"
 #include "render/run_label.h"
+#include "render/scene_parts.h"
 #include "snapshot/snapshot.h"
 
 namespace chutesim::render {
 
-// What a view draws (all of it by default); parts can be left out for plain pictures and tests.
+// What a view draws: the HUD and the bodies (all of it by default).
 struct ViewOptions {
   bool hud = true;
-  bool capsule = true;
-  bool canopies = true;   // domes, suspension lines and bags
-  bool risers = true;
+  SceneParts parts;
 };
 
 struct RendererAssets {

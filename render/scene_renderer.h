@@ -7,15 +7,9 @@
 #include "render/camera.h"
 #include "snapshot/snapshot.h"
 #include "scene/mesh_asset.h"
+#include "render/scene_parts.h"
 
 namespace chutesim::render {
-
-// Which bodies a draw includes (the background is always drawn).
-struct SceneParts {
-  bool capsule = true;
-  bool canopies = true;
-  bool risers = true;
-};
 
 class SceneRenderer {
  public:

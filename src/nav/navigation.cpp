@@ -7,7 +7,7 @@ namespace chutesim {
 sdr::NavState Navigation::navigate(const NavTruth& truth) const {
   const Vec3 position = truth.position_m + m_config.position_error_m;
   const Vec3 velocity = truth.velocity_mps + m_config.velocity_error_mps;
-  const bool perfect = m_config.mode == NavigationMode::kPerfect;
+  const bool perfect = m_config.air_data_known;
   // Air-relative velocity: the true one, or the inertial one when the wind is unknown.
   const Vec3 air_velocity = perfect ? velocity - truth.air_motion_mps : velocity;
   const AirAngles angles = airAnglesFromBodyVelocity(truth.attitude.conjugate() * air_velocity);

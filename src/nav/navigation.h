@@ -11,10 +11,10 @@
 
 namespace chutesim {
 
-enum class NavigationMode { kPerfect, kWindUnaware };
-
+// What the navigation knows, as plain values (the scene's <navigation> is read into these by the
+// executive, sim/flight_software.cpp; nav does not see the scene).
 struct NavigationConfig {
-  NavigationMode mode = NavigationMode::kWindUnaware;
+  bool air_data_known = false;             // perfect: the true wind and density; else wind-unaware
   Vec3 position_error_m = Vec3::Zero();    // world ENU, constant over the case
   Vec3 velocity_error_mps = Vec3::Zero();  // world ENU, constant over the case
 };

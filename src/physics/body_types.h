@@ -60,9 +60,9 @@ struct RiserLineParams {
   RiserParams riser;
   int segments = 20;
   double mass_per_length_kgpm = 0.1;
-  double radius_m = 0.02;             // half the riser's thickness: the contact offset from a surface
+  double thickness_m = 0.04;          // webbing thickness; half of it is the contact offset from a surface
   double friction = 0.3;              // Coulomb coefficient against every contact shape
-  double drag_diameter_m = 0.05;      // cross-flow drag width (webbing width), 0 for none
+  double drag_width_m = 0.05;         // cross-flow drag width (webbing width), 0 for none
   double drag_coefficient = 1.2;      // cross-flow drag coefficient on that width
   // Stowed: the line starts packed in a bag at end B and pays out, node by node, as B moves away
   // (a deployment); else it starts straight between its ends.

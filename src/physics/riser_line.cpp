@@ -49,6 +49,7 @@ RiserLine::RiserLine(const RiserLineParams& params, const LineEnd& a, const Line
   const int n = params.segments;
   if (n < 1) throw std::invalid_argument("riser line: segments must be at least 1");
   m_segment_length = params.riser.length_m / n;
+  m_radius_m = 0.5 * params.thickness_m;
   m_node_mass = params.mass_per_length_kgpm * m_segment_length;
   if (n > 1 && !(m_node_mass > 0)) throw std::invalid_argument("riser line: an inner node needs a positive mass");
   m_k = params.riser.stiffness_Npm * n;
@@ -128,9 +129,9 @@ void RiserLine::findContacts(double h, const std::vector<PlacedShape>& shapes) {
     for (const PlacedShape& ps : shapes) {
       const Vec3 local = ps.rotation.transpose() * (m_x[ii] - ps.origin_m);
       const double reach = kContactMargin + 2 * h * ((m_v[ii] - ps.velocity_mps).norm() + ps.turning_speed_mps);
-      if ((local - ps.shape->boundCentre()).norm() - ps.shape->boundRadius() - m_params.radius_m > reach) continue;
+      if ((local - ps.shape->boundCentre()).norm() - ps.shape->boundRadius() - m_radius_m > reach) continue;
       const ContactQuery q = ps.shape->query(local);
-      const double gap = std::max(q.distance_m - m_params.radius_m, -h * kMaxRecoverySpeed);
+      const double gap = std::max(q.distance_m - m_radius_m, -h * kMaxRecoverySpeed);
       if (gap > reach || (c.candidate && gap >= c.gap_m)) continue;
       c.candidate = true;
       c.body = ps.body;
@@ -189,12 +190,12 @@ void RiserLine::assemble(double h, const LineEnd& a, const LineEnd& b, const Vec
     Mat3 d = m_node_mass * I + h * (below + above);
     Vec3 r = m_node_mass * (m_v[ii] + h * gravity) + h * (pull(i) - pull(i - 1));
     // Cross-flow drag, as an implicit damper on the velocity across the line relative to the air.
-    if (air.density_kgpm3 > 0 && m_params.drag_diameter_m > 0) {
+    if (air.density_kgpm3 > 0 && m_params.drag_width_m > 0) {
       const Vec3 chord = m_x[ii + 1] - m_x[ii - 1];
       const double cl = chord.norm();
       const Mat3 across = cl > 1e-9 ? Mat3(I - outer(chord / cl)) : I;
       const double speed = (across * (m_v[ii] - air.wind_mps)).norm();
-      const double beta = 0.5 * air.density_kgpm3 * m_params.drag_coefficient * m_params.drag_diameter_m * m_segment_length * speed;
+      const double beta = 0.5 * air.density_kgpm3 * m_params.drag_coefficient * m_params.drag_width_m * m_segment_length * speed;
       d += h * beta * across;
       r += h * beta * (across * air.wind_mps);
     }

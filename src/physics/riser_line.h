@@ -153,6 +153,7 @@ class RiserLine {
   double snatchTimeConstant(const LineEnd& a, const LineEnd& b) const;
 
   RiserLineParams m_params;
+  double m_radius_m = 0.0;  // half the thickness: a node touches a surface this far from it
   double m_segment_length;     // L0 / N
   double m_node_mass;          // rho L0 / N
   double m_k, m_c;             // per segment: N k and N c

@@ -127,13 +127,22 @@ ParachuteSpec readParachute(const ElementReader& p, ParachuteSources& sources) {
   for (const XmlNode* a : limitedChildren(p, "attach", kMaxCanopiesPerKind)) out.attach_m.push_back(ElementReader(*a).xyz());
 
   const ElementReader riser(*p.child("riser"));
-  out.riser = RiserSpec{riser.number("length"), riser.number("stiffness"), riser.number("damping"),
-                        riser.number("twist_arm"), riser.loc(), std::nullopt};
+  out.riser = RiserSpec{.length_m = riser.number("length"),
+                        .stiffness_Npm = riser.number("stiffness"),
+                        .damping_Nspm = riser.number("damping"),
+                        .twist_arm_m = riser.number("twist_arm"),
+                        .loc = riser.loc(),
+                        .line = std::nullopt};
   if (const XmlNode* line = riser.child("line")) {
     const ElementReader l(*line);
-    out.riser.line = RiserSpec::Line{static_cast<int>(l.integer("segments")), l.number("mass_per_length"),
-                                     l.number("thickness"), l.number("friction"), l.number("drag_width"),
-                                     l.number("drag_coefficient"), l.number("contact_threshold"), l.loc()};
+    out.riser.line = RiserSpec::Line{.segments = static_cast<int>(l.integer("segments")),
+                                     .mass_per_length_kgpm = l.number("mass_per_length"),
+                                     .thickness_m = l.number("thickness"),
+                                     .friction = l.number("friction"),
+                                     .drag_width_m = l.number("drag_width"),
+                                     .drag_coefficient = l.number("drag_coefficient"),
+                                     .contact_threshold_N = l.number("contact_threshold"),
+                                     .loc = l.loc()};
   }
 
   const ElementReader canopy(*p.child("canopy"));
@@ -146,9 +155,14 @@ ParachuteSpec readParachute(const ElementReader& p, ParachuteSources& sources) {
 
   for (const XmlNode* s : limitedChildren(p, "stage", kMaxStages)) {
     const ElementReader st(*s);
-    out.stages.push_back(StageSpec{st.number("drag_area"), st.number("fill_time"), st.number("fill_constant"),
-                                   st.number("fill_exponent"), st.number("delay"), st.number("opening_load_factor"),
-                                   st.number("overinflation_decay"), st.loc()});
+    out.stages.push_back(StageSpec{.drag_area_m2 = st.number("drag_area"),
+                                   .fill_time_s = st.number("fill_time"),
+                                   .fill_constant = st.number("fill_constant"),
+                                   .fill_exponent = st.number("fill_exponent"),
+                                   .delay_s = st.number("delay"),
+                                   .opening_load_factor = st.number("opening_load_factor"),
+                                   .overinflation_decay = st.number("overinflation_decay"),
+                                   .loc = st.loc()});
   }
 
   const ElementReader deploy(*p.child("deploy"));
@@ -191,7 +205,10 @@ SequenceSpec readSequence(const ElementReader& s, ScenarioSources& sources) {
   out.window.loc = s.loc();
   if (const XmlNode* w = s.child("window")) {
     const ElementReader win(*w);
-    out.window = WindowSpec{win.number("open_altitude"), win.number("open_min_time"), win.number("length"), win.loc()};
+    out.window = WindowSpec{.open_altitude_m = win.number("open_altitude"),
+                            .open_min_time_s = win.number("open_min_time"),
+                            .length_s = win.number("length"),
+                            .loc = win.loc()};
     sources.window_open_altitude = win.where("open_altitude");
   }
   // A surface left at its default is checked against the window where the window was written.
@@ -450,8 +467,10 @@ BuiltScenario buildScenario(const XmlNode& scene, const std::string& path) {
   }
   if (const XmlNode* a = root.child("atmosphere")) {
     const ElementReader atm(*a);
-    spec.atmosphere = AtmosphereSpec{atm.text("model"), atm.number("temperature_offset"), atm.number("density_scale"),
-                                     atm.loc()};
+    spec.atmosphere = AtmosphereSpec{.model = atm.text("model"),
+                                     .temperature_offset_K = atm.number("temperature_offset"),
+                                     .density_scale = atm.number("density_scale"),
+                                     .loc = atm.loc()};
   }
   if (const XmlNode* w = root.child("wind")) spec.wind = readWind(ElementReader(*w));
   if (const XmlNode* t = root.child("turbulence")) spec.turbulence = readTurbulence(ElementReader(*t));
@@ -460,8 +479,10 @@ BuiltScenario buildScenario(const XmlNode& scene, const std::string& path) {
   sources.initial_altitude = initial.where("altitude");
   for (const XmlNode* f : limitedChildren(root, "failure", kMaxFailures)) {
     const ElementReader failure(*f);
-    spec.failures.push_back(FailureSpec{failure.text("parachute"), static_cast<int>(failure.integer("index")),
-                                        failure.text("mode"), failure.loc()});
+    spec.failures.push_back(FailureSpec{.parachute = failure.text("parachute"),
+                                        .index = static_cast<int>(failure.integer("index")),
+                                        .mode = failure.text("mode"),
+                                        .loc = failure.loc()});
     sources.failures.push_back(FailureSources{failure.where("parachute"), failure.where("index")});
   }
   if (const XmlNode* imp = root.child("impose")) {
@@ -478,8 +499,9 @@ BuiltScenario buildScenario(const XmlNode& scene, const std::string& path) {
   }
   if (const XmlNode* i = root.child("integration")) {
     const ElementReader integration(*i);
-    spec.integration = IntegrationSpec{integration.number("step"), static_cast<int>(integration.integer("record_every")),
-                                       integration.loc()};
+    spec.integration = IntegrationSpec{.step_s = integration.number("step"),
+                                       .record_every = static_cast<int>(integration.integer("record_every")),
+                                       .loc = integration.loc()};
   }
   checkRecordCount(spec.integration, spec.sequence.max_time_s);
   checkRateGroups(spec);

@@ -79,11 +79,9 @@ std::unique_ptr<sdr::Strategy> makeStrategy(const Model& model, const std::strin
 }
 
 NavigationConfig navigationConfig(const ScenarioSpec& scene) {
-  NavigationConfig c;
-  c.mode = scene.navigation.mode == NavMode::kPerfect ? NavigationMode::kPerfect : NavigationMode::kWindUnaware;
-  c.position_error_m = scene.navigation.position_error_m;
-  c.velocity_error_mps = scene.navigation.velocity_error_mps;
-  return c;
+  return NavigationConfig{.air_data_known = scene.navigation.mode == NavMode::kPerfect,
+                          .position_error_m = scene.navigation.position_error_m,
+                          .velocity_error_mps = scene.navigation.velocity_error_mps};
 }
 
 }  // namespace chutesim

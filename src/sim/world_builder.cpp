@@ -15,8 +15,11 @@ Mat3 canopyInertia(const ParachuteSpec& spec, double mass) {
   return Mat3::Identity() * (0.4 * mass * r * r);
 }
 
-RiserParams riserParams(const ParachuteSpec& spec) {
-  return RiserParams{spec.riser.length_m, spec.riser.stiffness_Npm, spec.riser.damping_Nspm, spec.riser.twist_arm_m};
+// The engine's view of the scene's riser: the same fields under the same names (physics may not
+// see the scene, DESIGN.md), set by name so that no reorder can swap two of them.
+RiserParams riserParams(const RiserSpec& r) {
+  return RiserParams{.length_m = r.length_m, .stiffness_Npm = r.stiffness_Npm, .damping_Nspm = r.damping_Nspm,
+                     .twist_arm_m = r.twist_arm_m};
 }
 
 }  // namespace
@@ -100,17 +103,16 @@ void setCanopyMass(PhysicsWorld& world, int body, const ParachuteSpec& spec, dou
 }
 
 int addParachuteRiser(PhysicsWorld& world, int a, const Vec3& r_a, int b, const ParachuteSpec& spec) {
-  if (!spec.riser.line) return world.addRiser(a, r_a, b, Vec3::Zero(), riserParams(spec));
+  if (!spec.riser.line) return world.addRiser(a, r_a, b, Vec3::Zero(), riserParams(spec.riser));
   const RiserSpec::Line& l = *spec.riser.line;
-  RiserLineParams p;
-  p.riser = riserParams(spec);
-  p.segments = l.segments;
-  p.mass_per_length_kgpm = l.mass_per_length_kgpm;
-  p.radius_m = 0.5 * l.thickness_m;
-  p.friction = l.friction;
-  p.drag_diameter_m = l.drag_width_m;
-  p.drag_coefficient = l.drag_coefficient;
-  p.stowed = true;
+  const RiserLineParams p{.riser = riserParams(spec.riser),
+                          .segments = l.segments,
+                          .mass_per_length_kgpm = l.mass_per_length_kgpm,
+                          .thickness_m = l.thickness_m,
+                          .friction = l.friction,
+                          .drag_width_m = l.drag_width_m,
+                          .drag_coefficient = l.drag_coefficient,
+                          .stowed = true};
   return world.addRiserLine(a, r_a, b, Vec3::Zero(), p);
 }
 

@@ -33,7 +33,7 @@ NavTruth fallingCapsule() {
 TEST_CASE("navigation: perfect mode reproduces the true air data") {
   const NavTruth truth = fallingCapsule();
   NavigationConfig config;
-  config.mode = NavigationMode::kPerfect;
+  config.air_data_known = true;
   const sdr::NavState nav = Navigation(config).navigate(truth);
   // Round-off only: a rotation and its inverse.
   CHECK(nav.alpha_rad * kRadToDeg == doctest::Approx(147.0).epsilon(1e-12));

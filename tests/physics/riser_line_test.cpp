@@ -48,7 +48,7 @@ RiserLineParams riserOfLength(double length_m, int segments) {
   p.riser.damping_Nspm = 2000.0 * 30.5 / length_m;
   p.segments = segments;
   p.mass_per_length_kgpm = 0.1;
-  p.drag_diameter_m = 0;
+  p.drag_width_m = 0;
   return p;
 }
 
@@ -92,7 +92,7 @@ CapstanResult runCapstan(double mu, double theta, int segments, double h_s) {
   for (int i = 1; i < segments; ++i) inner.push_back(along(length * i / segments));
   RiserLineParams p = riserOfLength(length, segments);
   p.friction = mu;
-  p.radius_m = r_line;
+  p.thickness_m = 2.0 * r_line;
   RiserLine line(p, a.end(), b.end(), inner);
   CapstanResult out;
   // 2 s to settle (the 1 kN loads the line in ~0.1 s; its damping ratio is ~0.5), then 1 s averaged.
@@ -273,7 +273,7 @@ TEST_CASE("riser line: a slack line snapped taut round a drum at a snatch's spee
     const LineForces& f = line.step(h, a.end(), b.end(), shapes, Vec3::Zero(), LineAir{});
     b.advance(h, f.end_b_N);
     const RiserLineState s = line.lineState();
-    for (size_t i = 1; i + 1 < s.points_m.size(); ++i) worst = std::min(worst, drum.query(s.points_m[i]).distance_m - p.radius_m);
+    for (size_t i = 1; i + 1 < s.points_m.size(); ++i) worst = std::min(worst, drum.query(s.points_m[i]).distance_m - 0.5 * p.thickness_m);
     touched += s.contacts.empty() ? 0 : 1;
     for (const NodeContact& c : s.contacts) peak_normal = std::max(peak_normal, c.normal_N);
     // Above the drum's axis every node stays on A's side or wraps over the top; none is found

@@ -43,7 +43,7 @@ Snatch snatch(int segments, double pull_N, double* mass_total, double h = kH, do
   lp.riser = r;
   lp.segments = segments;
   lp.mass_per_length_kgpm = 0.1;
-  lp.drag_diameter_m = 0;
+  lp.drag_width_m = 0;
   lp.stowed = true;
   const int riser = segments > 0 ? world.addRiserLine(capsule, attach, drogue, Vec3::Zero(), lp)
                                  : world.addRiser(capsule, attach, drogue, Vec3::Zero(), r);

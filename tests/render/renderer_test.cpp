@@ -11,12 +11,7 @@ namespace chutesim::render::test {
 namespace {
 
 ViewOptions bodiesOnly(bool capsule, bool canopies, bool risers) {
-  ViewOptions o;
-  o.hud = false;
-  o.capsule = capsule;
-  o.canopies = canopies;
-  o.risers = risers;
-  return o;
+  return ViewOptions{.hud = false, .parts = {.capsule = capsule, .canopies = canopies, .risers = risers}};
 }
 
 // Pixels where `a` differs from `b` by more than `threshold` in some channel.
@@ -322,7 +317,7 @@ TEST_CASE("camera modes frame each shot differently; a gallery on request") {
       {"chase", CameraMode::kChase}, {"side", CameraMode::kSide}, {"wide", CameraMode::kWide}};
   const Snapshot empty = testSnapshot();
   r.beginFrame();
-  r.drawView(empty, testLabel(), CameraSpec{}, r.fullFrame(), ViewOptions{false, false, false, false});
+  r.drawView(empty, testLabel(), CameraSpec{}, r.fullFrame(), ViewOptions{.hud = false, .parts = {.capsule = false, .canopies = false, .risers = false}});
   const std::vector<std::uint8_t> background = r.endFrame().rgba;
   for (const auto& [name, snap] : shots) {
     std::vector<std::vector<std::uint8_t>> images;
