@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "core/input_error.h"
 #include "core/quoted_input.h"
@@ -33,7 +34,7 @@ std::string formatShort(double v) {
 
 }  // namespace
 
-void checkAttributeValue(const AttributeRule& rule, const XmlAttribute& attribute) {
+void checkAttributeValue(const AttributeRule& rule, XmlAttribute& attribute) {
   const std::string name(rule.name);
   switch (rule.kind) {
     case ValueKind::kQuantity: {
@@ -48,6 +49,7 @@ void checkAttributeValue(const AttributeRule& rule, const XmlAttribute& attribut
                                             " is out of range (must be " +
                                             rule.rangeText(default_to_si / q.unit_to_si, q.unit) + ")");
       }
+      attribute.checked_si = q.si;
       return;
     }
     case ValueKind::kInteger: {
@@ -56,6 +58,7 @@ void checkAttributeValue(const AttributeRule& rule, const XmlAttribute& attribut
         throw InputError(attribute.loc, "attribute '" + name + "' = " + std::to_string(v) +
                                             " is out of range (must be " + rule.rangeText(1.0, "") + ")");
       }
+      attribute.checked_integer = v;
       return;
     }
     case ValueKind::kChoice: {
@@ -94,12 +97,20 @@ std::string ElementReader::valueOrDefault(const std::string& name) const {
 }
 
 double ElementReader::number(const std::string& name) const {
+  if (const XmlAttribute* a = m_node.find(name)) {
+    if (!a->checked_si) throw std::logic_error("attribute '" + name + "' read before the grammar check");
+    return *a->checked_si;
+  }
   const AttributeRule& r = rule(name);
-  return parseQuantity(valueOrDefault(name), r.dimension, r.default_unit, name, where(name)).si;
+  return parseQuantity(valueOrDefault(name), r.dimension, r.default_unit, name, m_node.loc).si;
 }
 
 long long ElementReader::integer(const std::string& name) const {
-  return parseInteger(valueOrDefault(name), name, where(name));
+  if (const XmlAttribute* a = m_node.find(name)) {
+    if (!a->checked_integer) throw std::logic_error("attribute '" + name + "' read before the grammar check");
+    return *a->checked_integer;
+  }
+  return parseInteger(valueOrDefault(name), name, m_node.loc);
 }
 
 std::string ElementReader::text(const std::string& name) const { return valueOrDefault(name); }

@@ -10,8 +10,9 @@
 
 namespace chutesim {
 
-// Checks one written attribute against its rule: parse, unit, range, choice. Throws InputError.
-void checkAttributeValue(const AttributeRule& rule, const XmlAttribute& attribute);
+// Checks one written attribute against its rule: parse, unit, range, choice, and keeps the parsed
+// value in the attribute (checked_si, checked_integer). Throws InputError.
+void checkAttributeValue(const AttributeRule& rule, XmlAttribute& attribute);
 
 // Reads an element whose structure has already been checked against the grammar.
 class ElementReader {
@@ -19,7 +20,8 @@ class ElementReader {
   explicit ElementReader(const XmlNode& node);
 
   bool has(const std::string& name) const;
-  // Quantities in SI; written value, else the rule's default. Missing with no default is an error.
+  // Quantities in SI: the written value as the grammar check parsed it, else the rule's default.
+  // Missing with no default is an error; a written value the check has not seen is a logic_error.
   double number(const std::string& name) const;
   long long integer(const std::string& name) const;
   std::string text(const std::string& name) const;  // text, choice and path values

@@ -23,8 +23,8 @@ std::string describe(const AttributeRule& a) {
   return a.kind == ValueKind::kPath ? "file path" : "text";
 }
 
-void checkElement(const XmlNode& node, const ElementRule& rule) {
-  for (const auto& a : node.attributes) {
+void checkElement(XmlNode& node, const ElementRule& rule) {
+  for (auto& a : node.attributes) {
     const AttributeRule* r = rule.attribute(a.name);
     if (r == nullptr) {
       throw InputError(a.loc, "attribute '" + a.name + "' is not allowed (allowed: " + rule.allowedAttributes() + ")");
@@ -36,7 +36,7 @@ void checkElement(const XmlNode& node, const ElementRule& rule) {
       throw InputError(node.loc, "missing required attribute '" + std::string(r.name) + "' (" + describe(r) + ")");
     }
   }
-  for (const auto& child : node.children) {
+  for (auto& child : node.children) {
     const ChildRule* c = rule.child(child.tag);
     const ElementRule* child_rule = findElementRule(child.tag);
     if (c == nullptr || child_rule == nullptr) {
@@ -60,7 +60,7 @@ void checkElement(const XmlNode& node, const ElementRule& rule) {
 
 }  // namespace
 
-void checkGrammar(const XmlNode& scene) {
+void checkGrammar(XmlNode& scene) {
   if (scene.tag != "scene") {
     throw InputError(scene.loc, "the root element must be <scene>, not <" + scene.tag + ">");
   }

@@ -168,7 +168,8 @@ class IncludeResolver {
     }
     const XmlAttribute* file_attr = inc.find("file");
     if (file_attr == nullptr) throw InputError(inc.loc, "missing required attribute 'file'");
-    checkAttributeValue(*rule.attribute("file"), *file_attr);
+    XmlAttribute file = *file_attr;
+    checkAttributeValue(*rule.attribute("file"), file);
     if (depth + 1 > kMaxIncludeDepth) {
       throw InputError(inc.loc, "includes nested deeper than " + std::to_string(kMaxIncludeDepth) + " levels");
     }

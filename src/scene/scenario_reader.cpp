@@ -9,7 +9,7 @@
 namespace chutesim {
 namespace {
 
-ScenarioSpec readMerged(const XmlNode& scene, const std::string& path) {
+ScenarioSpec readMerged(XmlNode scene, const std::string& path) {
   checkGrammar(scene);
   BuiltScenario built = buildScenario(scene, path);
   validateScenario(built);

@@ -38,7 +38,7 @@ XmlNode convert(const tinyxml2::XMLElement& element, const std::string& file) {
   node.tag = element.Name();
   node.loc = SourceLoc{file, element.GetLineNum(), node.tag};
   for (const tinyxml2::XMLAttribute* a = element.FirstAttribute(); a != nullptr; a = a->Next()) {
-    node.attributes.push_back(XmlAttribute{a->Name(), a->Value(), SourceLoc{file, a->GetLineNum(), node.tag}});
+    node.attributes.push_back(writtenAttribute(a->Name(), a->Value(), SourceLoc{file, a->GetLineNum(), node.tag}));
   }
   for (const tinyxml2::XMLNode* child = element.FirstChild(); child != nullptr; child = child->NextSibling()) {
     if (const tinyxml2::XMLElement* e = child->ToElement()) {

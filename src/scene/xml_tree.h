@@ -2,6 +2,7 @@
 // A light XML tree owned by the scene reader: tags, attributes and children, each attribute with the
 // place it was written (file, line, element), so that errors found after include merging still name
 // the line a value came from (DESIGN.md convention 2). Built from tinyxml2, which is private to it.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,7 +14,20 @@ struct XmlAttribute {
   std::string name;
   std::string value;
   SourceLoc loc;  // file and line of this attribute, element = its element's tag
+  // The value parsed once, by the grammar check (scene/attribute_value.h): in SI for a quantity, or
+  // a whole number. The scenario builder reads these, never the text again.
+  std::optional<double> checked_si;
+  std::optional<long long> checked_integer;
 };
+
+// An attribute as written, not checked yet.
+inline XmlAttribute writtenAttribute(std::string name, std::string value, SourceLoc loc) {
+  XmlAttribute a;
+  a.name = std::move(name);
+  a.value = std::move(value);
+  a.loc = std::move(loc);
+  return a;
+}
 
 struct XmlNode {
   std::string tag;

@@ -64,7 +64,7 @@ TEST_CASE("grammar: defaults parse and lie in their own ranges") {
       CHECK_FALSE((a.required && !a.default_value.empty()));
       if (a.kind != ValueKind::kQuantity && a.kind != ValueKind::kInteger) continue;
       if (a.default_value.empty()) continue;
-      XmlAttribute attr{std::string(a.name), std::string(a.default_value), SourceLoc{"grammar", 1, std::string(rule.tag)}};
+      XmlAttribute attr = writtenAttribute(std::string(a.name), std::string(a.default_value), SourceLoc{"grammar", 1, std::string(rule.tag)});
       CHECK_NOTHROW(checkAttributeValue(a, attr));
     }
   }

@@ -88,8 +88,8 @@ TEST_CASE("scene digest: a changed value, a changed include and a changed table 
 
 TEST_CASE("scene digest: the canonical form separates what escaping must keep apart") {
   // Without escapes, title="a\" b=\"c" and title="a" b="c" could share one text.
-  XmlNode one{"scene", {}, {{"title", "a\" b=\"c", {}}}, {}};
-  XmlNode two{"scene", {}, {{"title", "a", {}}, {"b", "c", {}}}, {}};
+  XmlNode one{"scene", {}, {writtenAttribute("title", "a\" b=\"c", {})}, {}};
+  XmlNode two{"scene", {}, {writtenAttribute("title", "a", {}), writtenAttribute("b", "c", {})}, {}};
   CHECK(resolvedSceneDigest(one) != resolvedSceneDigest(two));
   XmlNode nested{"scene", {}, {}, {XmlNode{"a", {}, {}, {}}, XmlNode{"b", {}, {}, {}}}};
   XmlNode chained{"scene", {}, {}, {XmlNode{"a", {}, {}, {XmlNode{"b", {}, {}, {}}}}}};
