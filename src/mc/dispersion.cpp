@@ -14,7 +14,6 @@ namespace chutesim::mc {
 namespace {
 
 using Match = DispersionPathMatch;
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kMaxTruncatedDraws = 1000;
 
 // The parachute a path names, or nullptr (const and non-const specs alike).
@@ -33,106 +32,69 @@ auto& stage(Spec& spec, const Match& m) {
   return chute(spec, m).stages[m.stage - 1];
 }
 
-// A field given by a generic reference lambda `Ref` (auto& (auto& spec, const Match&)), bounded.
+// A field given by a generic reference lambda `Ref` (auto& (auto& spec, const Match&)).
 template <class Ref>
-DispersibleField field(std::string_view pattern, Dimension d, Ref, double min, bool min_open, double max) {
-  return DispersibleField{pattern,
-                          d,
-                          [](const ScenarioSpec& s, const Match& m) -> double { return Ref{}(s, m); },
-                          [](ScenarioSpec& s, const Match& m, double v) { Ref{}(s, m) = v; },
-                          min,
-                          min_open,
-                          max};
-}
-template <class Ref>
-DispersibleField field(std::string_view pattern, Dimension d, Ref ref) {
-  return field(pattern, d, ref, -kInf, false, kInf);
-}
-template <class Ref>
-DispersibleField positive(std::string_view pattern, Dimension d, Ref ref) {
-  return field(pattern, d, ref, 0.0, true, kInf);
-}
-template <class Ref>
-DispersibleField nonNegative(std::string_view pattern, Dimension d, Ref ref) {
-  return field(pattern, d, ref, 0.0, false, kInf);
+DispersibleField field(std::string_view pattern, Ref) {
+  return DispersibleField{pattern, [](const ScenarioSpec& s, const Match& m) -> double { return Ref{}(s, m); },
+                          [](ScenarioSpec& s, const Match& m, double v) { Ref{}(s, m) = v; }};
 }
 
 #define CHUTESIM_FIELD(expr) [](auto& s, [[maybe_unused]] const Match& m) -> auto& { return expr; }
 
 std::vector<DispersibleField> buildFields() {
-  using D = Dimension;
   std::vector<DispersibleField> f;
-  f.push_back(positive("vehicle.mass", D::kMass, CHUTESIM_FIELD(s.vehicle.mass_kg)));
-  f.push_back(positive("vehicle.inertia.xx", D::kInertia, CHUTESIM_FIELD(s.vehicle.inertia_kgm2(0, 0))));
-  f.push_back(positive("vehicle.inertia.yy", D::kInertia, CHUTESIM_FIELD(s.vehicle.inertia_kgm2(1, 1))));
-  f.push_back(positive("vehicle.inertia.zz", D::kInertia, CHUTESIM_FIELD(s.vehicle.inertia_kgm2(2, 2))));
-  f.push_back(field("vehicle.cg.x", D::kLength, CHUTESIM_FIELD(s.vehicle.aero.cg_m.x())));
-  f.push_back(field("vehicle.cg.y", D::kLength, CHUTESIM_FIELD(s.vehicle.aero.cg_m.y())));
-  f.push_back(field("vehicle.cg.z", D::kLength, CHUTESIM_FIELD(s.vehicle.aero.cg_m.z())));
-  f.push_back(nonNegative("vehicle.aero.cmq_factor", D::kNone, CHUTESIM_FIELD(s.vehicle.aero.cmq_factor)));
-  f.push_back(nonNegative("vehicle.aero.ca_factor", D::kNone, CHUTESIM_FIELD(s.vehicle.aero.ca_factor)));
-  f.push_back(nonNegative("vehicle.aero.cn_factor", D::kNone, CHUTESIM_FIELD(s.vehicle.aero.cn_factor)));
-  f.push_back(nonNegative("vehicle.aero.cm_factor", D::kNone, CHUTESIM_FIELD(s.vehicle.aero.cm_factor)));
-  f.push_back(nonNegative("vehicle.aero.cy_factor", D::kNone, CHUTESIM_FIELD(s.vehicle.aero.cy_factor)));
-  f.push_back(nonNegative("vehicle.aero.cn_beta_factor", D::kNone, CHUTESIM_FIELD(s.vehicle.aero.cn_beta_factor)));
-  f.push_back(positive("parachute.<name>.stage.<k>.drag_area", D::kArea, CHUTESIM_FIELD(stage(s, m).drag_area_m2)));
-  f.push_back(nonNegative("parachute.<name>.stage.<k>.fill_time", D::kTime, CHUTESIM_FIELD(stage(s, m).fill_time_s)));
-  f.push_back(positive("parachute.<name>.stage.<k>.fill_constant", D::kNone, CHUTESIM_FIELD(stage(s, m).fill_constant)));
+  f.push_back(field("vehicle.mass", CHUTESIM_FIELD(s.vehicle.mass_kg)));
+  f.push_back(field("vehicle.inertia.xx", CHUTESIM_FIELD(s.vehicle.inertia_kgm2(0, 0))));
+  f.push_back(field("vehicle.inertia.yy", CHUTESIM_FIELD(s.vehicle.inertia_kgm2(1, 1))));
+  f.push_back(field("vehicle.inertia.zz", CHUTESIM_FIELD(s.vehicle.inertia_kgm2(2, 2))));
+  f.push_back(field("vehicle.cg.x", CHUTESIM_FIELD(s.vehicle.aero.cg_m.x())));
+  f.push_back(field("vehicle.cg.y", CHUTESIM_FIELD(s.vehicle.aero.cg_m.y())));
+  f.push_back(field("vehicle.cg.z", CHUTESIM_FIELD(s.vehicle.aero.cg_m.z())));
+  f.push_back(field("vehicle.aero.cmq_factor", CHUTESIM_FIELD(s.vehicle.aero.cmq_factor)));
+  f.push_back(field("vehicle.aero.ca_factor", CHUTESIM_FIELD(s.vehicle.aero.ca_factor)));
+  f.push_back(field("vehicle.aero.cn_factor", CHUTESIM_FIELD(s.vehicle.aero.cn_factor)));
+  f.push_back(field("vehicle.aero.cm_factor", CHUTESIM_FIELD(s.vehicle.aero.cm_factor)));
+  f.push_back(field("vehicle.aero.cy_factor", CHUTESIM_FIELD(s.vehicle.aero.cy_factor)));
+  f.push_back(field("vehicle.aero.cn_beta_factor", CHUTESIM_FIELD(s.vehicle.aero.cn_beta_factor)));
+  f.push_back(field("parachute.<name>.stage.<k>.drag_area", CHUTESIM_FIELD(stage(s, m).drag_area_m2)));
+  f.push_back(field("parachute.<name>.stage.<k>.fill_time", CHUTESIM_FIELD(stage(s, m).fill_time_s)));
+  f.push_back(field("parachute.<name>.stage.<k>.fill_constant", CHUTESIM_FIELD(stage(s, m).fill_constant)));
   // Not a stored field: its nominal is 1 and applying a factor scales every stage's drag area.
-  f.push_back(DispersibleField{"parachute.<name>.drag_area_scale", D::kNone,
-                               [](const ScenarioSpec&, const Match&) { return 1.0; },
+  f.push_back(DispersibleField{"parachute.<name>.drag_area_scale", [](const ScenarioSpec&, const Match&) { return 1.0; },
                                [](ScenarioSpec& s, const Match& m, double v) {
                                  for (auto& st : chute(s, m).stages) st.drag_area_m2 *= v;
-                               },
-                               0.0, true, kInf});
-  f.push_back(positive("parachute.<name>.riser.length", D::kLength, CHUTESIM_FIELD(chute(s, m).riser.length_m)));
-  f.push_back(positive("parachute.<name>.riser.stiffness", D::kStiffness, CHUTESIM_FIELD(chute(s, m).riser.stiffness_Npm)));
-  f.push_back(nonNegative("parachute.<name>.riser.damping", D::kDamping, CHUTESIM_FIELD(chute(s, m).riser.damping_Nspm)));
-  f.push_back(nonNegative("parachute.<name>.riser.twist_arm", D::kLength, CHUTESIM_FIELD(chute(s, m).riser.twist_arm_m)));
-  f.push_back(field("initial.altitude", D::kLength, CHUTESIM_FIELD(s.initial.altitude_m)));
-  f.push_back(positive("initial.speed", D::kVelocity, CHUTESIM_FIELD(s.initial.speed_mps)));
-  f.push_back(field("initial.flight_path", D::kAngle, CHUTESIM_FIELD(s.initial.flight_path_rad), -0.5 * kPi, false,
-                    0.5 * kPi));
-  f.push_back(field("initial.heading", D::kAngle, CHUTESIM_FIELD(s.initial.heading_rad)));
-  f.push_back(field("initial.alpha", D::kAngle, CHUTESIM_FIELD(s.initial.alpha_rad)));
-  f.push_back(field("initial.beta", D::kAngle, CHUTESIM_FIELD(s.initial.beta_rad)));
-  f.push_back(field("initial.bank", D::kAngle, CHUTESIM_FIELD(s.initial.bank_rad)));
-  f.push_back(field("initial.rates.p", D::kAngularRate, CHUTESIM_FIELD(s.initial.rates_radps.x())));
-  f.push_back(field("initial.rates.q", D::kAngularRate, CHUTESIM_FIELD(s.initial.rates_radps.y())));
-  f.push_back(field("initial.rates.r", D::kAngularRate, CHUTESIM_FIELD(s.initial.rates_radps.z())));
-  f.push_back(nonNegative("wind.speed_scale", D::kNone, CHUTESIM_FIELD(s.wind.speed_scale)));
-  f.push_back(field("wind.direction_offset", D::kAngle, CHUTESIM_FIELD(s.wind.direction_offset_rad)));
-  f.push_back(field("wind.shear", D::kFrequency, CHUTESIM_FIELD(s.wind.shear_per_s)));
-  // sigma = -1 means "from the intensity"; a dispersed sigma must be a real one.
-  f.push_back(positive("turbulence.sigma", D::kVelocity, CHUTESIM_FIELD(s.turbulence.sigma_mps)));
-  f.push_back(field("atmosphere.temperature_offset", D::kTemperature, CHUTESIM_FIELD(s.atmosphere.temperature_offset_K),
-                    -100.0, false, 100.0));
-  f.push_back(positive("atmosphere.density_scale", D::kNone, CHUTESIM_FIELD(s.atmosphere.density_scale)));
-  f.push_back(field("navigation.position_error_x", D::kLength, CHUTESIM_FIELD(s.navigation.position_error_m.x())));
-  f.push_back(field("navigation.position_error_y", D::kLength, CHUTESIM_FIELD(s.navigation.position_error_m.y())));
-  f.push_back(field("navigation.position_error_z", D::kLength, CHUTESIM_FIELD(s.navigation.position_error_m.z())));
-  f.push_back(field("navigation.velocity_error_x", D::kVelocity, CHUTESIM_FIELD(s.navigation.velocity_error_mps.x())));
-  f.push_back(field("navigation.velocity_error_y", D::kVelocity, CHUTESIM_FIELD(s.navigation.velocity_error_mps.y())));
-  f.push_back(field("navigation.velocity_error_z", D::kVelocity, CHUTESIM_FIELD(s.navigation.velocity_error_mps.z())));
-  f.push_back(field("sequence.release_latency", D::kTime, CHUTESIM_FIELD(s.sequence.release_latency_s), 0.0, false, 1.0));
+                               }});
+  f.push_back(field("parachute.<name>.riser.length", CHUTESIM_FIELD(chute(s, m).riser.length_m)));
+  f.push_back(field("parachute.<name>.riser.stiffness", CHUTESIM_FIELD(chute(s, m).riser.stiffness_Npm)));
+  f.push_back(field("parachute.<name>.riser.damping", CHUTESIM_FIELD(chute(s, m).riser.damping_Nspm)));
+  f.push_back(field("parachute.<name>.riser.twist_arm", CHUTESIM_FIELD(chute(s, m).riser.twist_arm_m)));
+  f.push_back(field("initial.altitude", CHUTESIM_FIELD(s.initial.altitude_m)));
+  f.push_back(field("initial.speed", CHUTESIM_FIELD(s.initial.speed_mps)));
+  f.push_back(field("initial.flight_path", CHUTESIM_FIELD(s.initial.flight_path_rad)));
+  f.push_back(field("initial.heading", CHUTESIM_FIELD(s.initial.heading_rad)));
+  f.push_back(field("initial.alpha", CHUTESIM_FIELD(s.initial.alpha_rad)));
+  f.push_back(field("initial.beta", CHUTESIM_FIELD(s.initial.beta_rad)));
+  f.push_back(field("initial.bank", CHUTESIM_FIELD(s.initial.bank_rad)));
+  f.push_back(field("initial.rates.p", CHUTESIM_FIELD(s.initial.rates_radps.x())));
+  f.push_back(field("initial.rates.q", CHUTESIM_FIELD(s.initial.rates_radps.y())));
+  f.push_back(field("initial.rates.r", CHUTESIM_FIELD(s.initial.rates_radps.z())));
+  f.push_back(field("wind.speed_scale", CHUTESIM_FIELD(s.wind.speed_scale)));
+  f.push_back(field("wind.direction_offset", CHUTESIM_FIELD(s.wind.direction_offset_rad)));
+  f.push_back(field("wind.shear", CHUTESIM_FIELD(s.wind.shear_per_s)));
+  f.push_back(field("turbulence.sigma", CHUTESIM_FIELD(s.turbulence.sigma_mps)));
+  f.push_back(field("atmosphere.temperature_offset", CHUTESIM_FIELD(s.atmosphere.temperature_offset_K)));
+  f.push_back(field("atmosphere.density_scale", CHUTESIM_FIELD(s.atmosphere.density_scale)));
+  f.push_back(field("navigation.position_error_x", CHUTESIM_FIELD(s.navigation.position_error_m.x())));
+  f.push_back(field("navigation.position_error_y", CHUTESIM_FIELD(s.navigation.position_error_m.y())));
+  f.push_back(field("navigation.position_error_z", CHUTESIM_FIELD(s.navigation.position_error_m.z())));
+  f.push_back(field("navigation.velocity_error_x", CHUTESIM_FIELD(s.navigation.velocity_error_mps.x())));
+  f.push_back(field("navigation.velocity_error_y", CHUTESIM_FIELD(s.navigation.velocity_error_mps.y())));
+  f.push_back(field("navigation.velocity_error_z", CHUTESIM_FIELD(s.navigation.velocity_error_mps.z())));
+  f.push_back(field("sequence.release_latency", CHUTESIM_FIELD(s.sequence.release_latency_s)));
   return f;
 }
 
 #undef CHUTESIM_FIELD
-
-std::string rangeText(const DispersibleField& f) {
-  const std::string unit = f.dimension == Dimension::kNone ? "" : " " + std::string(siUnit(f.dimension));
-  if (std::isfinite(f.min) && std::isfinite(f.max)) {
-    return "in [" + formatNumber(f.min) + ", " + formatNumber(f.max) + "]" + unit;
-  }
-  if (std::isfinite(f.min)) return std::string(f.min_open ? "> " : ">= ") + formatNumber(f.min) + unit;
-  return "<= " + formatNumber(f.max) + unit;
-}
-
-bool inRange(const DispersibleField& f, double v) {
-  const bool above = f.min_open ? v > f.min : v >= f.min;
-  return std::isfinite(v) && above && v <= f.max;
-}
 
 std::string caseText(std::uint64_t case_index) { return "case " + std::to_string(case_index); }
 
@@ -211,11 +173,15 @@ ScenarioSpec disperse(const ScenarioSpec& nominal, std::uint64_t seed, std::uint
     const double draw = drawDispersion(d, seed, case_index);
     const double base = f->get(out, where);
     const double value = d.mode == Mode::kAdd ? base + draw : d.mode == Mode::kScale ? base * draw : draw;
-    if (!inRange(*f, value)) {
-      throw InputError(d.loc, head + " gives " + formatNumber(value) +
-                                  (f->dimension == Dimension::kNone ? "" : " " + std::string(siUnit(f->dimension))) +
-                                  " (nominal " + formatNumber(base) + ", draw " + formatNumber(draw) +
-                                  "), outside its physical range (must be " + rangeText(*f) + ")");
+    const DispersionPathRule& rule = *where.rule;
+    if (!rule.inRange(value)) {
+      // In the scene's units, as the range is written (deg for angles).
+      const std::string unit(rule.value.default_unit);
+      const double to_si = lookupUnit(unit)->toSi;
+      const std::string shown = unit == "1" ? "" : " " + unit;
+      throw InputError(d.loc, head + " gives " + formatNumber(value / to_si) + shown + " (nominal " +
+                                  formatNumber(base / to_si) + ", draw " + formatNumber(draw) +
+                                  "), outside its physical range (must be " + rule.rangeText() + ")");
     }
     f->set(out, where, value);
     if (d.path.rfind("vehicle.inertia.", 0) == 0) inertia_dispersion = &d;

@@ -14,16 +14,12 @@
 namespace chutesim::mc {
 
 // One dispersible field of a ScenarioSpec: the path pattern (the same text as the scene's
-// dispersionPathRules(), checked by a test), its dimension, access, and the physical range a
-// dispersed value must stay in.
+// dispersionPathRules(), checked by a test) and how to reach the field. Its dimension and the range
+// a dispersed value must stay in are the path rule's, which are the grammar's (scene/dispersion_spec.h).
 struct DispersibleField {
   std::string_view pattern;
-  Dimension dimension;
   double (*get)(const ScenarioSpec& spec, const DispersionPathMatch& where);
   void (*set)(ScenarioSpec& spec, const DispersionPathMatch& where, double value);
-  double min;     // SI; -inf = unbounded
-  bool min_open;  // true: value must be > min
-  double max;     // SI; +inf = unbounded
 };
 
 // Every dispersible field, in the order of dispersionPathRules().

@@ -3,7 +3,7 @@
 // grammar of the paths they name. The scene module owns what a path means syntactically and which
 // dimension it takes (so that units are checked at parse time, DESIGN.md convention 3); src/mc owns
 // applying a draw to a ScenarioSpec field (mc/dispersion.h) and a test there checks that both
-// sides list the same patterns. Header-only so that scene needs no new translation unit.
+// sides list the same patterns. A path's dimension and range are the grammar's (dispersion_paths.cpp).
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -12,6 +12,7 @@
 
 #include "core/source_loc.h"
 #include "core/units.h"
+#include "scene/grammar.h"
 
 namespace chutesim {
 
@@ -34,63 +35,23 @@ struct DispersionSpec {
 };
 
 // One dispersible path pattern: literal dot-separated segments, "<name>" (a parachute name: one or
-// more segments) and "<k>" (a 1-based whole number without leading zeros).
+// more segments) and "<k>" (a 1-based whole number without leading zeros). What a dispersed value
+// is comes from the grammar (scene/grammar.h): `value` is the rule of the scene attribute the path
+// disperses, so its dimension, its default unit and the range a dispersed value must stay in are
+// the attribute's own. A factor that no attribute holds (drag_area_scale) has a rule of its own.
 struct DispersionPathRule {
   std::string_view pattern;
-  Dimension dimension;  // of the field in add and set mode (scale mode is dimensionless)
+  std::string_view element;  // the grammar element whose attribute the path disperses; "" for none
+  AttributeRule value;
   std::string_view doc;
+  Dimension dimension() const { return value.dimension; }
+  // A dispersed value (SI) in the attribute's range.
+  bool inRange(double si) const;
+  std::string rangeText() const;  // as the grammar writes it: "> 0 kg", "in [-90, 90] deg"
 };
 
-inline const std::vector<DispersionPathRule>& dispersionPathRules() {
-  using D = Dimension;
-  static const std::vector<DispersionPathRule> rules = {
-      {"vehicle.mass", D::kMass, "Capsule mass."},
-      {"vehicle.inertia.xx", D::kInertia, "Roll moment of inertia."},
-      {"vehicle.inertia.yy", D::kInertia, "Pitch moment of inertia."},
-      {"vehicle.inertia.zz", D::kInertia, "Yaw moment of inertia."},
-      {"vehicle.cg.x", D::kLength, "CG, structural x."},
-      {"vehicle.cg.y", D::kLength, "CG, structural y."},
-      {"vehicle.cg.z", D::kLength, "CG, structural z."},
-      {"vehicle.aero.cmq_factor", D::kNone, "Factor on the Cmq table."},
-      {"vehicle.aero.ca_factor", D::kNone, "Factor on the static CA (alpha table)."},
-      {"vehicle.aero.cn_factor", D::kNone, "Factor on the static CN (alpha table)."},
-      {"vehicle.aero.cm_factor", D::kNone, "Factor on the static Cm about the MRP (alpha table)."},
-      {"vehicle.aero.cy_factor", D::kNone, "Factor on the static CY (beta table)."},
-      {"vehicle.aero.cn_beta_factor", D::kNone, "Factor on the static Cn about the MRP (beta table)."},
-      {"parachute.<name>.stage.<k>.drag_area", D::kArea, "CdS of stage k (1-based)."},
-      {"parachute.<name>.stage.<k>.fill_time", D::kTime, "Fixed fill time of stage k."},
-      {"parachute.<name>.stage.<k>.fill_constant", D::kNone, "Fill constant of stage k."},
-      {"parachute.<name>.drag_area_scale", D::kNone, "Factor on every stage's drag area; nominal 1."},
-      {"parachute.<name>.riser.length", D::kLength, "Riser length."},
-      {"parachute.<name>.riser.stiffness", D::kStiffness, "Riser stiffness."},
-      {"parachute.<name>.riser.damping", D::kDamping, "Riser damping."},
-      {"parachute.<name>.riser.twist_arm", D::kLength, "Riser twist arm."},
-      {"initial.altitude", D::kLength, "Initial altitude."},
-      {"initial.speed", D::kVelocity, "Initial air-relative speed."},
-      {"initial.flight_path", D::kAngle, "Initial flight-path angle."},
-      {"initial.heading", D::kAngle, "Initial heading."},
-      {"initial.alpha", D::kAngle, "Initial angle of attack."},
-      {"initial.beta", D::kAngle, "Initial sideslip."},
-      {"initial.bank", D::kAngle, "Initial bank angle."},
-      {"initial.rates.p", D::kAngularRate, "Initial roll rate."},
-      {"initial.rates.q", D::kAngularRate, "Initial pitch rate."},
-      {"initial.rates.r", D::kAngularRate, "Initial yaw rate."},
-      {"wind.speed_scale", D::kNone, "Factor on every wind profile speed."},
-      {"wind.direction_offset", D::kAngle, "Added to every wind direction."},
-      {"wind.shear", D::kFrequency, "Extra d|V|/dz above the lowest point."},
-      {"turbulence.sigma", D::kVelocity, "Turbulence sigma (the nominal must be > 0 or set mode used)."},
-      {"atmosphere.temperature_offset", D::kTemperature, "Temperature offset."},
-      {"atmosphere.density_scale", D::kNone, "Density factor."},
-      {"navigation.position_error_x", D::kLength, "Navigated position error, east."},
-      {"navigation.position_error_y", D::kLength, "Navigated position error, north."},
-      {"navigation.position_error_z", D::kLength, "Navigated position error, up."},
-      {"navigation.velocity_error_x", D::kVelocity, "Navigated velocity error, east."},
-      {"navigation.velocity_error_y", D::kVelocity, "Navigated velocity error, north."},
-      {"navigation.velocity_error_z", D::kVelocity, "Navigated velocity error, up."},
-      {"sequence.release_latency", D::kTime, "Release command to cutters."},
-  };
-  return rules;
-}
+// Every dispersible path, built once from the grammar table (scene/dispersion_paths.cpp).
+const std::vector<DispersionPathRule>& dispersionPathRules();
 
 // A path matched against its rule: the parachute name and stage number where the pattern has them.
 struct DispersionPathMatch {

@@ -335,7 +335,7 @@ DispersionSpec readDispersion(const ElementReader& d, const ScenarioSpec& spec) 
 
   // The draw's dimension: the path's, except in scale mode (a factor). Its unit: unit="...", else
   // the dimension's default (deg for angles, as everywhere in a scene).
-  const Dimension dim = out.mode == Mode::kScale ? Dimension::kNone : rule.dimension;
+  const Dimension dim = out.mode == Mode::kScale ? Dimension::kNone : rule.dimension();
   const std::string dim_text = std::string(dimensionName(dim)) + " (units: " + unitsOf(dim) + ")";
   std::string unit(defaultUnitFor(dim));
   if (d.has("unit")) {

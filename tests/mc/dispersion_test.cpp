@@ -57,15 +57,49 @@ double Phi(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
 
 }  // namespace
 
-TEST_CASE("dispersion: every scene path pattern has a field with the same dimension, and back") {
+TEST_CASE("dispersion: every scene path pattern has a field, and back") {
   const auto& rules = dispersionPathRules();
   const auto& fields = mc::dispersibleFields();
   REQUIRE(rules.size() == fields.size());
   for (std::size_t i = 0; i < rules.size(); ++i) {
     CAPTURE(rules[i].pattern);
     CHECK(rules[i].pattern == fields[i].pattern);
-    CHECK(rules[i].dimension == fields[i].dimension);
   }
+}
+
+TEST_CASE("dispersion: a path's dimension and range are its scene attribute's, from the grammar") {
+  int from_grammar = 0, factors = 0;
+  for (const auto& rule : dispersionPathRules()) {
+    CAPTURE(rule.pattern);
+    if (rule.element.empty()) {  // a factor no attribute holds
+      ++factors;
+      CHECK(rule.dimension() == Dimension::kNone);
+      CHECK(rule.rangeText() == (rule.pattern == "parachute.<name>.drag_area_scale" ? "> 0" : ">= 0"));
+      continue;
+    }
+    const AttributeRule* a = findElementRule(rule.element)->attribute(rule.value.name);
+    REQUIRE(a != nullptr);
+    ++from_grammar;
+    CHECK(rule.dimension() == a->dimension);
+    CHECK(rule.value.default_unit == a->default_unit);
+    if (rule.pattern == "turbulence.sigma") {
+      CHECK(rule.rangeText() == "> 0 m/s");  // the scene's -1 ("from the intensity") is no dispersed value
+      continue;
+    }
+    CHECK(rule.value.min == a->min);
+    CHECK(rule.value.max == a->max);
+    CHECK(rule.value.min_open == a->min_open);
+    CHECK(rule.value.max_open == a->max_open);
+  }
+  CHECK(factors == 6);  // drag_area_scale and the five static coefficient factors
+  CHECK(from_grammar + factors == static_cast<int>(dispersionPathRules().size()));
+  // Bounds in the scene's units: the flight-path angle's [-90, 90] deg, in SI at the edge.
+  const auto m = matchDispersionPath("initial.flight_path");
+  REQUIRE(m.has_value());
+  CHECK(m->rule->rangeText() == "in [-90, 90] deg");
+  CHECK(m->rule->inRange(-0.5 * kPi));
+  CHECK_FALSE(m->rule->inRange(-0.5 * kPi - 1e-9));
+  CHECK_FALSE(m->rule->inRange(std::nan("")));
 }
 
 TEST_CASE("dispersion: path matching takes names with dots and 1-based stages without leading zeros") {
