@@ -21,7 +21,7 @@ class PhysicsWorld {
   // Adds a body; returns its handle (creation order fixes simulation order: determinism contract).
   int addBody(const BodyDesc& desc);
   // Changes mass and inertia, keeping velocity: with the apparent-mass force of the caller this is
-  // m dv/dt = F - dm/dt v_rel (sim/simulation.cpp, applyForces). Gravity acts on weight_mass_kg
+  // m dv/dt = F - dm/dt v_rel (sim/air_loads.cpp, applyCanopyAero). Gravity acts on weight_mass_kg
   // only: a canopy's apparent mass is inertia, never weight.
   void setMass(int body, double mass_kg, const Mat3& inertia_kgm2, double weight_mass_kg);
 

@@ -87,8 +87,9 @@ class Simulation {
   const CapsuleSample& sample() const { return m_sample; }
   FlightPhase phase() const { return m_phase; }
   const CaseResult& result() const { return m_result; }
-  // Tension, length and taut flag of every riser ever created (by canopy label), for tests.
-  int bodyCount() const;  // bodies in the physics world now
+  // For tests: the bodies in the physics world now, and a canopy's riser tension (0 when its riser
+  // is gone), drag area and position (NaN before it leaves the capsule), by label ("drogue_1").
+  int bodyCount() const;
   double riserTension(const std::string& label) const;
   double canopyDragArea(const std::string& label) const;
   Vec3 canopyPosition(const std::string& label) const;

@@ -5,6 +5,7 @@
 #include "physics/physics_world.h"
 #include "sim/canopy.h"
 #include "sim/simulation.h"
+#include "sim/timeseries_columns.h"
 
 namespace chutesim {
 namespace {
@@ -21,6 +22,17 @@ CanopyKind snapshotKind(ParachuteKind kind) {
 }  // namespace
 
 void Simulation::recordSnapshot() {
+  // The flight numbers the HUD shows are the time series' own columns, read by the same functions.
+  static const TimeseriesColumn& altitude = capsuleColumn("alt_m");
+  static const TimeseriesColumn& airspeed = capsuleColumn("speed_mps");
+  static const TimeseriesColumn& alpha = capsuleColumn("alpha_deg");
+  static const TimeseriesColumn& beta = capsuleColumn("beta_deg");
+  static const TimeseriesColumn& alpha_total = capsuleColumn("alpha_total_deg");
+  static const TimeseriesColumn& roll = capsuleColumn("p_dps");
+  static const TimeseriesColumn& pitch = capsuleColumn("q_dps");
+  static const TimeseriesColumn& yaw = capsuleColumn("r_dps");
+  const sdr::Telemetry telemetry = m_slots.empty() ? sdr::Telemetry{} : m_slots.front().last_decision.telemetry;
+  const RowInputs in{m_sample, m_last_nav, m_nav_known, telemetry};
   Snapshot& s = m_snapshot;
   const CapsuleSample& c = m_sample;
   s.t_s = c.t_s;
@@ -28,12 +40,12 @@ void Simulation::recordSnapshot() {
   s.capsule_position_m = c.position_m;
   s.capsule_attitude = c.attitude;
   s.capsule_cg_body_m = m_model.scene.vehicle.cg();
-  s.altitude_m = c.altitude();
-  s.airspeed_mps = c.airspeed_mps;
-  s.alpha_deg = c.alpha_rad * kRadToDeg;
-  s.beta_deg = c.beta_rad * kRadToDeg;
-  s.alpha_total_deg = c.alpha_total_rad * kRadToDeg;
-  s.rates_dps = c.rates_body_radps * kRadToDeg;
+  s.altitude_m = altitude.value(in);
+  s.airspeed_mps = airspeed.value(in);
+  s.alpha_deg = alpha.value(in);
+  s.beta_deg = beta.value(in);
+  s.alpha_total_deg = alpha_total.value(in);
+  s.rates_dps = Vec3(roll.value(in), pitch.value(in), yaw.value(in));
   s.canopies.resize(m_canopies.size());
   s.risers.resize(m_canopies.size());
   for (size_t i = 0; i < m_canopies.size(); ++i) {

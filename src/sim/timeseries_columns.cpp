@@ -2,6 +2,7 @@
 
 #include <array>
 #include <limits>
+#include <stdexcept>
 
 #include "core/math_constants.h"
 #include "physics/physics_world.h"
@@ -62,6 +63,13 @@ std::string header(const char* name, const std::string& middle, const char* unit
 
 std::span<const TimeseriesColumn> capsuleColumns() { return kCapsuleColumns; }
 std::span<const CanopyColumn> canopyColumns() { return kCanopyColumns; }
+
+const TimeseriesColumn& capsuleColumn(std::string_view name) {
+  for (const TimeseriesColumn& c : kCapsuleColumns) {
+    if (header(c.name, "", c.unit) == name) return c;
+  }
+  throw std::invalid_argument("no time-series column " + std::string(name));
+}
 
 std::vector<std::string> timeseriesHeader(const std::vector<Canopy>& canopies) {
   std::vector<std::string> names;

@@ -1,9 +1,10 @@
 #pragma once
 // The time series' columns, one table (JSBSim's output channels): each column is named once with
-// its unit and the function that reads its value, so the CSV header and every row come from the
-// same entry and cannot drift apart. The header of a column is "<name>_<unit>" ("alt_m"), or the
+// its unit and the function that reads its value, so the CSV header, every row and the snapshot's
+// flight numbers (sim/snapshot_fill.cpp) come from the same entry and cannot drift apart. The header of a column is "<name>_<unit>" ("alt_m"), or the
 // name alone for a number without a unit ("mach", "quat_w").
 #include <span>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,10 @@ struct CanopyColumn {
 std::span<const TimeseriesColumn> capsuleColumns();
 // The canopies' columns: each of these in turn, for every canopy in scene order.
 std::span<const CanopyColumn> canopyColumns();
+
+// The capsule column whose header is `header` ("alpha_deg"); std::invalid_argument when none is.
+// The snapshot fill takes its flight numbers from these, so each is defined once.
+const TimeseriesColumn& capsuleColumn(std::string_view header);
 
 // The CSV header for `canopies`.
 std::vector<std::string> timeseriesHeader(const std::vector<Canopy>& canopies);
