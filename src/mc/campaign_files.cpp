@@ -9,22 +9,9 @@
 #include "core/number_format.h"
 #include "core/output_file.h"
 #include "core/quoted_input.h"
+#include "core/csv_field.h"
 
 namespace chutesim::mc {
-namespace {
-
-std::string quotedField(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += "\"\"";
-    else if (c == '\n' || c == '\r') out += ' ';
-    else out += c;
-  }
-  return out + "\"";
-}
-
-}  // namespace
-
 std::vector<std::string> riserLabels(const ScenarioSpec& scene) {
   std::vector<std::string> out;
   for (const ParachuteSpec& p : scene.parachutes) {
@@ -112,7 +99,7 @@ std::string casesRow(long case_index, const std::string& strategy, std::uint64_t
 
 std::string failureRow(long case_index, const std::string& strategy, std::uint64_t seed_key, const std::string& why) {
   std::string row = std::to_string(case_index);
-  row.append(",").append(strategy).append(",").append(std::to_string(seed_key)).append(",").append(quotedField(why));
+  row.append(",").append(strategy).append(",").append(std::to_string(seed_key)).append(",").append(csvQuotedLine(why));
   return row;
 }
 

@@ -28,6 +28,7 @@
 #include "sim/model.h"
 #include "sim/simulation.h"
 #include "sim/surface_map.h"
+#include "core/csv_field.h"
 
 namespace chutesim::mc {
 namespace {
@@ -122,18 +123,12 @@ std::string runsHeader(const StressOptions& o) {
 constexpr const char* kContactsHeader =
     "point,case,riser,node,zone,t_start_s,t_end_s,x_m,y_m,z_m,azimuth_deg,meridian_m,peak_normal_N,slide_m,damage_J";
 
-std::string csvQuoted(const std::string& s) {
-  std::string out = "\"";
-  for (char ch : s) out += ch == '"' ? std::string("\"\"") : std::string(1, ch == '\n' ? ' ' : ch);
-  return out + "\"";
-}
-
 std::string runsRow(long point, long c, const std::vector<double>& values, const CaseResult& r) {
   std::string row = std::to_string(point) + "," + std::to_string(c);
   for (double v : values) row += "," + formatNumber(v);
   row += "," + std::string(outcomeName(r.outcome)) + "," + formatNumber(r.min_alpha_total_deg) + "," +
          (r.riserContact() ? "1" : "0") + "," + joined(r.contactZones(), ';') + "," + formatNumber(r.peakContactForce()) +
-         "," + formatNumber(r.riserDamage()) + "," + std::to_string(r.steps) + "," + csvQuoted(r.diagnostic);
+         "," + formatNumber(r.riserDamage()) + "," + std::to_string(r.steps) + "," + csvQuotedLine(r.diagnostic);
   return row;
 }
 

@@ -11,20 +11,13 @@
 #include "core/number_format.h"
 #include "core/output_file.h"
 #include "sim/csv_timeseries_writer.h"
+#include "core/csv_field.h"
 
 namespace chutesim {
 namespace {
 
-
 // A JSON number, by the one rule of core/json_string.h (NaN and infinities are null).
 std::string (&num)(double) = jsonNumber;
-
-std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char ch : s) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return out + "\"";
-}
 
 }  // namespace
 
