@@ -1,6 +1,7 @@
 #pragma once
-// A small strict command-line parser: positional arguments and --options, each option declared
-// with whether it takes a value. Unknown options are errors (exit code 2), never ignored.
+// A small strict command-line parser: each verb is one table (VerbSpec) of its operands and
+// options, from which parsing, the usage line and --help all come. Unknown options are errors
+// (exit code 2), never ignored.
 #include <initializer_list>
 #include <map>
 #include <optional>

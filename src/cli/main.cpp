@@ -13,19 +13,11 @@
 namespace {
 
 using chutesim::cli::Verb;
-
-// In the order `chutesim --help` lists them.
-const Verb kVerbs[] = {
-    {&chutesim::cli::kRunVerb, chutesim::cli::verbRun},         {&chutesim::cli::kInfoVerb, chutesim::cli::verbInfo},
-    {&chutesim::cli::kValidateVerb, chutesim::cli::verbValidate}, {&chutesim::cli::kMcVerb, chutesim::cli::verbMc},
-    {&chutesim::cli::kMergeVerb, chutesim::cli::verbMerge},     {&chutesim::cli::kRenderVerb, chutesim::cli::verbRender},
-    {&chutesim::cli::kStressVerb, chutesim::cli::verbStress},   {&chutesim::cli::kPlotVerb, chutesim::cli::verbPlot},
-    {&chutesim::cli::kPredictVerb, chutesim::cli::verbPredict}, {&chutesim::cli::kBenchVerb, chutesim::cli::verbBench},
-};
+using chutesim::cli::verbTable;
 
 void usage(std::ostream& out) {
   out << "usage: chutesim VERB [ARGS] (chutesim VERB --help for each)\n\nverbs:\n";
-  for (const Verb& v : kVerbs) {
+  for (const Verb& v : verbTable()) {
     const std::string& name = v.spec->name;
     out << "  " << name << std::string(name.size() < 10 ? 10 - name.size() : 1, ' ') << v.spec->summary << "\n";
   }
@@ -44,7 +36,7 @@ int main(int argc, char** argv) {
   }
   const std::string verb = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);
-  for (const Verb& v : kVerbs) {
+  for (const Verb& v : verbTable()) {
     if (verb != v.spec->name) continue;
     try {
       const std::optional<chutesim::cli::Arguments> parsed = chutesim::cli::parseVerb(args, *v.spec);

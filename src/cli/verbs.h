@@ -1,6 +1,8 @@
 #pragma once
 // The verbs of `chutesim`. Each is its table (VerbSpec: operands, options, help) and the function
 // that runs on the arguments parsed by that table (main.cpp parses them and answers --help).
+#include <vector>
+
 #include "cli/arguments.h"
 
 namespace chutesim::cli {
@@ -11,7 +13,10 @@ struct Verb {
 };
 
 extern const VerbSpec kRunVerb, kInfoVerb, kValidateVerb, kMcVerb, kMergeVerb, kRenderVerb, kStressVerb, kPlotVerb,
-    kPredictVerb, kBenchVerb;
+    kPredictVerb, kBenchVerb, kCompletionVerb;
+
+// Every verb, in the order `chutesim --help` lists them (verb_table.cpp).
+const std::vector<Verb>& verbTable();
 
 int verbRun(const Arguments& args);
 int verbInfo(const Arguments& args);
@@ -23,5 +28,6 @@ int verbMerge(const Arguments& args);
 int verbPlot(const Arguments& args);
 int verbRender(const Arguments& args);
 int verbStress(const Arguments& args);
+int verbCompletion(const Arguments& args);
 
 }  // namespace chutesim::cli

@@ -191,7 +191,7 @@ check(p.returncode == 1 and "nan" not in p.stdout and "not finite" in p.stderr,
 # Each verb's help comes from its one option table: every option listed below is in the usage
 # lines too, with a value name (SCENE, N, HZ), never a bare VALUE.
 import re
-for verb in ("run", "info", "validate", "bench", "predict", "mc", "merge", "plot", "render", "stress"):
+for verb in ("run", "info", "validate", "bench", "predict", "mc", "merge", "plot", "render", "stress", "completion"):
     h = run(verb, "--help")
     check(h.returncode == 0 and "usage: chutesim " + verb in h.stdout, f"{verb} --help")
     usage, _, rest = h.stdout.partition("\n\n")
@@ -199,6 +199,25 @@ for verb in ("run", "info", "validate", "bench", "predict", "mc", "merge", "plot
     check("VALUE" not in h.stdout, f"{verb} --help names its values")
     missing = [o for o in listed if o != "help" and "--" + o not in usage]
     check(listed and not missing, f"{verb} --help: every listed option is in the usage lines (missing: {missing})")
+# Shell completion comes from the same tables: loaded into bash, it completes verbs, a verb's
+# options and an option's choices.
+import shlex
+script = os.path.join(work, "completion.bash")
+comp = run("completion", "bash")
+check(comp.returncode == 0 and "_chutesim" in comp.stdout, "completion bash prints a script")
+with open(script, "w") as f:
+    f.write(comp.stdout)
+def complete(words):
+    cmd = (f"source {shlex.quote(script)}; COMP_WORDS=({' '.join(shlex.quote(w) for w in words)}); "
+           f"COMP_CWORD={len(words) - 1}; _chutesim; printf '%s\\n' \"${{COMPREPLY[@]}}\"")
+    r = subprocess.run(["bash", "-c", cmd], capture_output=True, text=True)
+    return r.stdout.split()
+check(complete(["chutesim", "st"]) == ["stress"], f"completes a verb: {complete(['chutesim', 'st'])}")
+check(complete(["chutesim", "run", "--sn"]) == ["--snapshots"], f"completes an option: {complete(['chutesim', 'run', '--sn'])}")
+check(complete(["chutesim", "render", "--camera", ""]) == ["chase", "side", "wide"],
+      f"completes an option's choices: {complete(['chutesim', 'render', '--camera', ''])}")
+check(run("completion", "zsh").returncode == 2, "completion for an unknown shell is refused")
+
 # A required option is named when it is missing; an operand count is checked.
 r = run("mc", "scenes/nominal.xml")
 check(r.returncode == 2 and "needs --cases N" in r.stderr, "mc without --cases names it: " + r.stderr.strip())
