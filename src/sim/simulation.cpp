@@ -112,7 +112,7 @@ void Simulation::step() {
   const CapsuleSample before = m_sample;           // for the landing's interpolation
   m_world->step(m_h);                              // physics/physics_world.cpp
   ++m_tick;
-  recordContacts();                                // recording.cpp
+  recordContacts();                                // contact_recording.cpp
   sampleCapsule();                                 // capsule_sampling.cpp
   if (!checkState()) return;                       // run_end.cpp, fault_check.cpp
   updateMetrics();                                 // load_tracking.cpp

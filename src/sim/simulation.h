@@ -136,6 +136,7 @@ class Simulation {
   void recordTick();
   void record();
   void recordSnapshot();
+  // contact_recording.cpp
   void recordContacts();
   // air_loads.cpp
   void applyForces();
