@@ -24,7 +24,7 @@ import numpy as np  # noqa: E402
 from scipy.stats import gaussian_kde  # noqa: E402
 
 COLOURS = {"time": "#7f7f7f", "baseline": "#d62728", "modified": "#ff7f0e", "predictor": "#1f77b4",
-           "oracle": "#2ca02c"}
+           "robust": "#9467bd", "oracle": "#2ca02c"}
 DPI = 110
 
 
@@ -100,7 +100,7 @@ def campaign_rows(folder):
 # The strategy names chutesim flies (src/sdr/strategy_names.h). A name read from a campaign folder
 # becomes part of file names, so anything else is refused (issue 13: a name such as ../x wrote
 # outside the folder).
-KNOWN_STRATEGIES = ("time", "baseline", "modified", "predictor", "oracle")
+KNOWN_STRATEGIES = ("time", "baseline", "modified", "predictor", "robust", "oracle")
 
 
 def known_strategy(name, where):

@@ -200,7 +200,9 @@ std::vector<std::string> commaList(const std::string& text) {
 
 void requireStrategyName(const std::string& name, const std::string& option) {
   if (sdr::isStrategyName(name)) return;
-  throw UsageError{option + ": unknown strategy " + quotedInput(name) + " (time, baseline, modified, predictor, oracle)"};
+  std::string known;
+  for (const std::string_view n : sdr::kStrategyNames) known += (known.empty() ? "" : ", ") + std::string(n);
+  throw UsageError{option + ": unknown strategy " + quotedInput(name) + " (" + known + ")"};
 }
 
 }  // namespace chutesim::cli

@@ -74,7 +74,7 @@ std::vector<OptionDecl> optionGroups(std::initializer_list<std::vector<OptionDec
 
 // The items of a comma-separated option value ("a,b" -> {"a", "b"}; "" -> {""}).
 std::vector<std::string> commaList(const std::string& text);
-// A release strategy name (time, baseline, modified, predictor, oracle); UsageError naming `option`.
+// A release strategy name (sdr/strategy_names.h); UsageError naming `option`.
 void requireStrategyName(const std::string& name, const std::string& option);
 
 }  // namespace chutesim::cli

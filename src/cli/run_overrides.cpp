@@ -23,7 +23,7 @@ double number(const Arguments& args, const std::string& name) {
 
 std::vector<OptionDecl> runOverrideOptions() {
   return {
-      {"strategy", "S", "release strategy: time, baseline, modified, predictor, oracle (default: the scene's)"},
+      {"strategy", "S", "release strategy: time, baseline, modified, predictor, robust, oracle (default: the scene's)"},
       {"rate", "HZ", "flight-software rate in Hz (default: the scene's, 40)"},
       {"latency", "S", "release latency in s, command to cutters (default: the scene's, 0.07)"},
       {"nav", "perfect|wind-unaware", "navigation (default: the scene's)"},

@@ -183,13 +183,16 @@ int verbBench(const Arguments& a) {
                 path.c_str(), r.steps, model.scene.integration.step_s, r.sim_time_s, r.us_per_step, r.wall_s,
                 r.real_time_factor, r.bare_us_per_step, r.bodies, r.ratio_to_bare);
   std::cout << line;
-  const PredictorBench p = benchmarkPredictor(model);
-  std::snprintf(line, sizeof line,
-                "  predictor, per call         at window start (5 s left): %.1f us median\n"
-                "                              across the window (%d calls): %.1f us median, %.1f us worst\n"
-                "                              worst = %.2f %% of the %.0f ms frame\n",
-                p.start_us, p.calls, p.median_us, p.worst_us, 100 * p.frame_fraction, 1000 * p.period_s);
-  std::cout << line;
+  for (const char* strategy : {"predictor", "robust"}) {
+    const StrategyCallBench p = benchmarkStrategyCalls(model, strategy);
+    std::snprintf(line, sizeof line,
+                  "  %-10s per call         at window start (whole window left): %.1f us median\n"
+                  "                              across the window (%d calls): %.1f us median, %.1f us worst\n"
+                  "                              worst = %.2f %% of the %.0f ms frame\n",
+                  (std::string(strategy) + ",").c_str(), p.start_us, p.calls, p.median_us, p.worst_us,
+                  100 * p.frame_fraction, 1000 * p.period_s);
+    std::cout << line;
+  }
   return 0;
 }
 

@@ -228,7 +228,7 @@ std::vector<ElementRule> buildRules() {
                     quantity("length", D::kTime, "The window closes this long after it opened.").def("5").gt(0)},
                    {}});
   rules.push_back({"release", "Drogue release strategy: the smart drogue release flight software (src/sdr/README.md).",
-                   {choice("strategy", {"time", "baseline", "modified", "predictor", "oracle"},
+                   {choice("strategy", {"time", "baseline", "modified", "predictor", "robust", "oracle"},
                            "time: at window open; baseline: minimum RSS rate (paper III.A); modified: RSS and pitch "
                            "rate (III.B); predictor: numeric predictor of the energy minimum (III.C); oracle: the "
                            "hindsight-optimal release found by trying the window on a grid (analysis only).")

@@ -20,6 +20,7 @@ enum class ReleaseReason : std::uint8_t {
   kRssCondition,  // baseline (or modified after fallback)
   kRssAndPitch,   // modified: both conditions
   kMinimumNow,    // predictor: the minimum energy is now (t_go = 0)
+  kBestOutcomeNow,  // robust: the release with the best predicted free flight is now
   kForcedAtClose, // every strategy, at window close
 };
 
@@ -40,6 +41,7 @@ struct Telemetry {
   bool rss_pct_known = false;
   bool pitch_pct_known = false;
   bool prediction_known = false;  // t_go_s, energy_now_J, energy_min_J
+  bool t_go_known = false;        // t_go_s alone (robust: its best candidate, no energies)
 };
 
 struct Decision {

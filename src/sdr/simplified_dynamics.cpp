@@ -123,8 +123,16 @@ RotState derivative(const VehicleModel& m, const RotState& s, double qbar_Pa, do
   cross(r, f, r_x_f);
   const double qsc = qbar_Pa * m.reference_area_m2 * m.reference_length_m;
   const double mx = r_x_f[0];
-  const double my = qsc * m.cm_alpha.eval(s.alpha) + r_x_f[1];
-  const double mz = qsc * m.cn_beta.eval(s.beta) + r_x_f[2];
+  double my = qsc * m.cm_alpha.eval(s.alpha) + r_x_f[1];
+  double mz = qsc * m.cn_beta.eval(s.beta) + r_x_f[2];
+  if (m.cmq_alpha_total.n > 0 && vinf_mps > kMinAttachSpeed_mps) {
+    // Dynamic damping, as the truth model's tables give it (capsule_aero.cpp): cos(alpha_total) =
+    // cos(alpha) cos(beta) for the freestream of eq. 9.
+    const double alpha_total = std::acos(std::clamp(ca * cb, -1.0, 1.0));
+    const double damping = qsc * m.reference_length_m / (2.0 * vinf_mps) * m.cmq_alpha_total.eval(alpha_total);
+    my += damping * s.wy;
+    mz += damping * s.wz;
+  }
 
   RotState d;
   // eq. 5: kinematics of the Euler sequence of eq. 2.

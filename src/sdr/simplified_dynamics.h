@@ -5,6 +5,7 @@
 //   eq. 5  alpha' = wy - (wx cos a + wz sin a) tan b,   beta' = wx sin a - wz cos a
 //   eq. 6  Euler's equations with the principal inertias (products neglected)
 //   eq. 7  M = q S c [0, Cm(alpha), Cn(beta)] + R x F_chute
+//          (+ q S c (c / 2V) Cmq(alpha_total) [0, wy, wz] when the model has a damping table)
 // Cm(alpha) and Cn(beta) are static tables about the CG sampled from the truth model's tables at
 // init (fixed-size arrays: no allocation).
 #include <array>
@@ -33,6 +34,10 @@ struct VehicleModel {
   double attach_m[3] = {2.43, 0.0, -1.75};  // R: CG to the effective attach point, body axes
   StaticTable cm_alpha;              // Cm about the CG at beta = 0
   StaticTable cn_beta;               // Cn about the CG at alpha = 180 deg
+  // Pitch and yaw damping Cmq(alpha_total), 1/rad, x in [0, pi]: the moment q S c (c / 2V) Cmq
+  // [0, wy, wz] of the truth model's damping table. Empty (n = 0): no dynamic aero, the paper's
+  // model (eq. 7 as written), which the predictor flies. The robust strategy sets it.
+  StaticTable cmq_alpha_total;
 };
 
 struct RotState {

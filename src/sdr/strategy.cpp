@@ -49,6 +49,7 @@ const char* reasonName(ReleaseReason r) {
     case ReleaseReason::kRssCondition: return "rss_condition";
     case ReleaseReason::kRssAndPitch: return "rss_and_pitch";
     case ReleaseReason::kMinimumNow: return "minimum_now";
+    case ReleaseReason::kBestOutcomeNow: return "best_outcome_now";
     case ReleaseReason::kForcedAtClose: return "forced_at_close";
   }
   return "unknown";

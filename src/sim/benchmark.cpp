@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "physics/physics_world.h"
-#include "sdr/predictor_strategy.h"
 #include "sim/flight_software.h"
 #include "sim/simulation.h"
 
@@ -86,14 +86,15 @@ class CaptureSink : public TimeseriesSink {
 };
 }  // namespace
 
-PredictorBench benchmarkPredictor(const Model& model) {
-  PredictorBench b;
+StrategyCallBench benchmarkStrategyCalls(const Model& model, const std::string& strategy) {
+  StrategyCallBench b;
   CaptureSink sink({"t_s", "nav_alpha_deg", "nav_beta_deg", "p_dps", "q_dps", "r_dps", "nav_qbar_Pa", "speed_mps"});
   RunOptions options;
   options.sink = &sink;
   options.release_offset_s = model.scene.sequence.window.length_s;  // ride the whole window
   const CaseResult r = Simulation(model, options).run();
-  sdr::PredictorStrategy predictor(predictorParams(model));
+  const std::unique_ptr<sdr::Strategy> predictor = makeStrategy(model, strategy);
+  if (!predictor) return b;
   b.period_s = 1.0 / model.scene.release.rate_hz;
   const double open = r.window_open_time_s, length = model.scene.sequence.window.length_s;
   std::vector<double> all, at_start;
@@ -112,11 +113,11 @@ PredictorBench benchmarkPredictor(const Model& model) {
     nav.window.time_since_open_s = row[0] - open;
     nav.window.time_to_close_s = open + length - row[0];
     // Best of three identical calls: the cost of the computation, without the odd interruption of
-    // the operating system (the predictor is stateless, so repeating a call changes nothing).
+    // the operating system (both strategies are stateless, so repeating a call changes nothing).
     double us = 1e300;
     for (int rep = 0; rep < 3; ++rep) {
       const auto start = std::chrono::steady_clock::now();
-      const sdr::Decision d = predictor.step(nav);
+      const sdr::Decision d = predictor->step(nav);
       us = std::min(us, 1e6 * seconds(start));
       (void)d;
     }

@@ -1,6 +1,8 @@
 #pragma once
 // Speed of the truth model, measured (never asserted in a test): cost per step of the full world,
 // the real-time factor of one case, and the ratio to a bare Bullet world with the same bodies.
+#include <string>
+
 #include "sim/model.h"
 
 namespace chutesim {
@@ -20,9 +22,10 @@ struct BenchReport {
 // Flies the scene `repeats` times (best of) and steps the bare world as many steps.
 BenchReport benchmarkScene(const Model& model, int repeats);
 
-// Cost of one predictor call (paper IV.D), fed the navigated states of a recorded drogue ride
-// through the window: at the window's start (5 s left) and across it.
-struct PredictorBench {
+// Cost of one call of a strategy that predicts (paper IV.D: the predictor; the robust strategy),
+// fed the navigated states of a recorded drogue ride through the window: at the window's start
+// (the whole window left) and across it.
+struct StrategyCallBench {
   int calls = 0;
   double start_us = 0;         // median of the calls with the whole window left
   double median_us = 0;        // across the window
@@ -30,6 +33,6 @@ struct PredictorBench {
   double frame_fraction = 0;   // worst / the frame period
   double period_s = 0.025;
 };
-PredictorBench benchmarkPredictor(const Model& model);
+StrategyCallBench benchmarkStrategyCalls(const Model& model, const std::string& strategy);
 
 }  // namespace chutesim

@@ -55,6 +55,31 @@ sdr::PredictorParams predictorParams(const Model& model) {
   return p;
 }
 
+sdr::RobustParams robustParams(const Model& model) {
+  const ScenarioSpec& s = model.scene;
+  const sdr::PredictorParams predictor = predictorParams(model);
+  sdr::RobustParams p;
+  p.vehicle = predictor.vehicle;
+  // The nominal Cmq(alpha_total) the flight software carries: the truth's damping table (with its
+  // factor at nominal, 1: a dispersed factor is what the vehicle flies, not what the software knows).
+  sdr::StaticTable& cmq = p.vehicle.cmq_alpha_total;
+  const int n = static_cast<int>(180.0 / kTableStepDeg) + 1;  // [0, 180] deg
+  cmq.n = n;
+  const double factor = s.vehicle.aero.cmq_factor;
+  for (int i = 0; i < n; ++i) {
+    const double a = i * kTableStepDeg * kDegToRad;
+    cmq.x[static_cast<size_t>(i)] = a;
+    cmq.y[static_cast<size_t>(i)] = factor != 0.0 ? model.aero.cmq(a) / factor : 0.0;
+  }
+  cmq.finalize();
+  p.latency_s = predictor.latency_s;
+  p.ride_step_s = predictor.step_s;
+  // About one free-flight half period (II.D, eq. 25 with no drogue): the first swing after release.
+  p.free_flight_s = 0.5 * model.derived.period_free_alpha_s;
+  p.period_s = predictor.period_s;
+  return p;
+}
+
 std::unique_ptr<sdr::Strategy> makeStrategy(const Model& model, const std::string& name) {
   const ReleaseSpec& r = model.scene.release;
   const double period = 1.0 / r.rate_hz;
@@ -75,6 +100,7 @@ std::unique_ptr<sdr::Strategy> makeStrategy(const Model& model, const std::strin
     return std::make_unique<sdr::ModifiedStrategy>(p);
   }
   if (name == "predictor") return std::make_unique<sdr::PredictorStrategy>(predictorParams(model));
+  if (name == "robust") return std::make_unique<sdr::RobustStrategy>(robustParams(model));
   return nullptr;  // oracle
 }
 

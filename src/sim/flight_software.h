@@ -6,6 +6,7 @@
 
 #include "nav/navigation.h"
 #include "sdr/predictor_strategy.h"
+#include "sdr/robust_strategy.h"
 #include "sdr/strategy.h"
 #include "sim/model.h"
 
@@ -17,8 +18,13 @@ namespace chutesim {
 // drogues that fly) and their summed full-open drag area; trims and slopes from the same tables.
 sdr::PredictorParams predictorParams(const Model& model);
 
-// A strategy (time, baseline, modified, predictor) with the scene's release parameters; nullptr for
+// A strategy (time, baseline, modified, predictor, robust) with the scene's release parameters; nullptr for
 // the oracle, which the executive drives by a release time instead.
+// The robust strategy's parameters (sdr/robust_strategy.h): the predictor's vehicle with the
+// nominal Cmq(alpha_total) table, the same latency and step, and a free-flight horizon of half the
+// free-flight period at the window-opening altitude.
+sdr::RobustParams robustParams(const Model& model);
+
 std::unique_ptr<sdr::Strategy> makeStrategy(const Model& model, const std::string& name);
 
 NavigationConfig navigationConfig(const ScenarioSpec& scene);

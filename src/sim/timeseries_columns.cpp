@@ -40,7 +40,7 @@ constexpr std::array kCapsuleColumns = {
     TimeseriesColumn{"nav_qbar", "Pa", [](const RowInputs& in) { return known(in.nav_known, in.nav.qbar_Pa); }},
     TimeseriesColumn{"sdr_rss", "pct", [](const RowInputs& in) { return known(in.telemetry.rss_pct_known, in.telemetry.rss_pct); }},
     TimeseriesColumn{"sdr_pitch", "pct", [](const RowInputs& in) { return known(in.telemetry.pitch_pct_known, in.telemetry.pitch_pct); }},
-    TimeseriesColumn{"sdr_t_go", "s", [](const RowInputs& in) { return known(in.telemetry.prediction_known, in.telemetry.t_go_s); }},
+    TimeseriesColumn{"sdr_t_go", "s", [](const RowInputs& in) { return known(in.telemetry.prediction_known || in.telemetry.t_go_known, in.telemetry.t_go_s); }},
     TimeseriesColumn{"sdr_energy_now", "J", [](const RowInputs& in) { return known(in.telemetry.prediction_known, in.telemetry.energy_now_J); }},
     TimeseriesColumn{"sdr_energy_min", "J", [](const RowInputs& in) { return known(in.telemetry.prediction_known, in.telemetry.energy_min_J); }},
 };

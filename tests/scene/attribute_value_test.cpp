@@ -9,6 +9,7 @@
 
 #include "scene/grammar.h"
 #include "scene/grammar_check.h"
+#include "sdr/strategy_names.h"
 
 using namespace chutesim;
 
@@ -44,4 +45,15 @@ TEST_CASE("attribute values: a written value the check has not seen is a program
   const XmlNode n = riserNode("40 kN/m");
   const ElementReader reader(n);
   CHECK_THROWS_AS(reader.number("stiffness"), std::logic_error);
+}
+
+TEST_CASE("the grammar's release strategies are the flight software's, in the same order") {
+  // Two lists by necessity (the scene may not see the flight software, DESIGN.md), checked equal.
+  const AttributeRule* strategy = findElementRule("release")->attribute("strategy");
+  REQUIRE(strategy != nullptr);
+  REQUIRE(strategy->choices.size() == sdr::kStrategyNames.size());
+  for (std::size_t i = 0; i < strategy->choices.size(); ++i) {
+    CAPTURE(i);
+    CHECK(strategy->choices[i] == sdr::kStrategyNames[i]);
+  }
 }

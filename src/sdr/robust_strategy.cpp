@@ -1,0 +1,124 @@
+// REQ-ROB: the robust release strategy (robust_strategy.h). Flight-software rules: no allocation,
+// no exceptions, no I/O; every loop bounded by max_candidates and by the step counts of the window
+// and the horizon, which are computed and clamped before the loops.
+#include "sdr/robust_strategy.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/math_constants.h"
+
+namespace chutesim::sdr {
+namespace {
+
+// Bound on the steps of one integration whatever the parameters (a 20 s horizon at 1 ms).
+constexpr int kMaxSteps = 20000;
+// A remainder below this fraction of a step is the rounding of a ratio, not a step to take.
+constexpr double kStepFraction = 1e-9;
+
+double alphaTotalDeg(const RotState& s) {
+  return std::acos(std::clamp(std::cos(s.alpha) * std::cos(s.beta), -1.0, 1.0)) * kRadToDeg;
+}
+
+int wholeSteps(double span_s, double step_s) {
+  if (!(step_s > 0) || !(span_s > 0)) return 0;
+  const double n = std::floor(span_s / step_s * (1.0 + kStepFraction));
+  return static_cast<int>(std::min(n, static_cast<double>(kMaxSteps)));
+}
+
+// `s` integrated by exactly `span_s`: whole steps of `h`, then the remainder.
+RotState integrate(const VehicleModel& m, RotState s, double qbar, double v, double span_s, double h, int* steps) {
+  const int n = wholeSteps(span_s, h);
+  for (int i = 0; i < n; ++i) s = rk4Step(m, s, qbar, v, h);
+  *steps += n;
+  const double rest = span_s - static_cast<double>(n) * h;
+  if (rest > kStepFraction * h) {
+    s = rk4Step(m, s, qbar, v, rest);
+    ++*steps;
+  }
+  return s;
+}
+
+}  // namespace
+
+double freeFlightMinAlphaTotalDeg(const VehicleModel& m, const RotState& s0, double qbar, double v, double horizon_s,
+                                  double h, int* steps) {
+  RotState s = s0;
+  double lowest = alphaTotalDeg(s);
+  const int n = wholeSteps(horizon_s, h);
+  for (int i = 0; i < n; ++i) {
+    s = rk4Step(m, s, qbar, v, h);
+    lowest = std::min(lowest, alphaTotalDeg(s));
+  }
+  if (steps != nullptr) *steps += n;
+  return lowest;
+}
+
+RobustPrediction predictRobust(const RobustParams& p, const VehicleModel& free_flight, const RotState& start,
+                               double qbar, double v, double window_left_s) {
+  RobustPrediction out;
+  const double h = p.ride_step_s;
+  if (!(h > 0) || !std::isfinite(h)) return out;
+  const int per_candidate = std::max(1, static_cast<int>(std::lround(p.candidate_spacing_s / h)));
+  const double window = std::isfinite(window_left_s) && window_left_s > 0 ? window_left_s : 0.0;
+  const int limit = std::clamp(p.max_candidates, 1, kMaxSteps);
+  const int candidates = std::min(wholeSteps(window, h * per_candidate) + 1, limit);
+  const double latency = std::isfinite(p.latency_s) && p.latency_s > 0 ? p.latency_s : 0.0;
+
+  // The ride to each candidate's command time, then the latency to its physical release: the ride
+  // state at command times is carried from candidate to candidate; each release state branches off.
+  RotState command = start;
+  for (int k = 0; k < candidates; ++k) {
+    if (k > 0) command = integrate(p.vehicle, command, qbar, v, per_candidate * h, h, &out.steps);
+    const RotState release = integrate(p.vehicle, command, qbar, v, latency, h, &out.steps);
+    const double score = freeFlightMinAlphaTotalDeg(free_flight, release, qbar, v, p.free_flight_s, p.free_step_s, &out.steps);
+    if (k == 0) out.score_now_deg = score;
+    // The earliest of equal scores: waiting for the same outcome gains nothing.
+    if (score > out.score_best_deg) {
+      out.score_best_deg = score;
+      out.t_best_s = static_cast<double>(k * per_candidate) * h;
+    }
+    ++out.candidates;
+  }
+  return out;
+}
+
+RobustStrategy::RobustStrategy(const RobustParams& p) : m_params(p), m_free_flight(p.vehicle) {
+  m_free_flight.chute_drag_area_m2 = 0.0;  // after release the drogues are gone
+}
+
+Decision RobustStrategy::step(const NavState& nav) {
+  Decision d;
+  const RobustParams& p = m_params;
+  // REQ-ROB-2: every input is screened before any arithmetic on it; bad input is an event, never
+  // a release by itself.
+  const bool valid = navStateValid(nav);
+  const bool closing = windowClosing(nav, p.period_s);
+  if (!valid) d.events |= kEventInvalidInput;
+  if (valid) d.telemetry.rss_rate_radps = std::sqrt(nav.q_radps * nav.q_radps + nav.r_radps * nav.r_radps);
+
+  // REQ-ROB-1: search only while the window is open; release when the best candidate is now (less
+  // than half a frame ahead: the next chance to command is a frame later).
+  if (valid && nav.window.open) {
+    const RotState start{nav.alpha_rad, nav.beta_rad, nav.p_radps, nav.q_radps, nav.r_radps};
+    const RobustPrediction pr = predictRobust(p, m_free_flight, start, nav.qbar_Pa, nav.vinf_mps, nav.window.time_to_close_s);
+    d.telemetry.t_go_s = pr.t_best_s;
+    d.telemetry.t_go_known = pr.candidates > 0;
+    d.telemetry.predictor_steps = pr.steps;
+    if (pr.candidates > 0 && pr.t_best_s >= 0 && pr.t_best_s < 0.5 * p.period_s) {
+      d.release = true;
+      d.reason = ReleaseReason::kBestOutcomeNow;
+      return d;
+    }
+  }
+
+  // REQ-ROB-3 (REQ-GEN-3): release forced on the last frame before the window closes.
+  if (closing) {
+    d.release = true;
+    d.reason = ReleaseReason::kForcedAtClose;
+    d.events |= kEventForcedAtClose;
+  }
+  return d;
+}
+
+}  // namespace chutesim::sdr
