@@ -4,6 +4,7 @@
 #include "sdr/robust_strategy.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/math_constants.h"
@@ -42,44 +43,66 @@ RotState integrate(const VehicleModel& m, RotState s, double qbar, double v, dou
 }  // namespace
 
 double freeFlightMinAlphaTotalDeg(const VehicleModel& m, const RotState& s0, double qbar, double v, double horizon_s,
-                                  double h, int* steps) {
+                                  double h, int* steps, double give_up_at_deg) {
   RotState s = s0;
   double lowest = alphaTotalDeg(s);
   const int n = wholeSteps(horizon_s, h);
-  for (int i = 0; i < n; ++i) {
+  int taken = 0;
+  while (taken < n && lowest > give_up_at_deg) {
     s = rk4Step(m, s, qbar, v, h);
     lowest = std::min(lowest, alphaTotalDeg(s));
+    ++taken;
   }
-  if (steps != nullptr) *steps += n;
+  if (steps != nullptr) *steps += taken;
   return lowest;
 }
 
 RobustPrediction predictRobust(const RobustParams& p, const VehicleModel& free_flight, const RotState& start,
-                               double qbar, double v, double window_left_s) {
+                               double qbar, double v, double window_left_s, double hint_s) {
   RobustPrediction out;
   const double h = p.ride_step_s;
   if (!(h > 0) || !std::isfinite(h)) return out;
   const int per_candidate = std::max(1, static_cast<int>(std::lround(p.candidate_spacing_s / h)));
+  const double spacing = static_cast<double>(per_candidate) * h;
   const double window = std::isfinite(window_left_s) && window_left_s > 0 ? window_left_s : 0.0;
-  const int limit = std::clamp(p.max_candidates, 1, kMaxSteps);
-  const int candidates = std::min(wholeSteps(window, h * per_candidate) + 1, limit);
+  const int candidates = std::min(wholeSteps(window, spacing) + 1, std::clamp(p.max_candidates, 1, kMaxCandidates));
   const double latency = std::isfinite(p.latency_s) && p.latency_s > 0 ? p.latency_s : 0.0;
 
-  // The ride to each candidate's command time, then the latency to its physical release: the ride
-  // state at command times is carried from candidate to candidate; each release state branches off.
-  RotState command = start;
-  for (int k = 0; k < candidates; ++k) {
-    if (k > 0) command = integrate(p.vehicle, command, qbar, v, per_candidate * h, h, &out.steps);
-    const RotState release = integrate(p.vehicle, command, qbar, v, latency, h, &out.steps);
-    const double score = freeFlightMinAlphaTotalDeg(free_flight, release, qbar, v, p.free_flight_s, p.free_step_s, &out.steps);
-    if (k == 0) out.score_now_deg = score;
-    // The earliest of equal scores: waiting for the same outcome gains nothing.
-    if (score > out.score_best_deg) {
-      out.score_best_deg = score;
-      out.t_best_s = static_cast<double>(k * per_candidate) * h;
+  // The physical release states of the candidates. The ride is autonomous (constant q and V), so
+  // the release state of a command at t_k is the state at t_k + latency of the ride from now: one
+  // march from the start integrated by the latency (as the predictor's t = 0 point, REQ-PRED-3).
+  std::array<RotState, kMaxCandidates> release;
+  release[0] = integrate(p.vehicle, start, qbar, v, latency, h, &out.steps);
+  for (int k = 1; k < candidates; ++k) {
+    release[static_cast<std::size_t>(k)] =
+        integrate(p.vehicle, release[static_cast<std::size_t>(k - 1)], qbar, v, spacing, h, &out.steps);
+  }
+
+  // Branch and bound over the free flights. Now is scored in full (its score is reported); then the
+  // hint (last frame's best, a frame on), which usually sets the bar high at once; then the rest in
+  // order. A candidate stops as soon as its minimum falls to the bar: it cannot win. Ties go to
+  // the earliest (waiting for the same outcome gains nothing), so a candidate earlier than the best
+  // so far stops only below the bar. The choice is that of scoring every candidate in full.
+  int best = -1;
+  const auto score = [&](int k) {
+    const double bar = best < 0 ? -1.0 : k < best ? std::nextafter(out.score_best_deg, -1.0) : out.score_best_deg;
+    const double s = freeFlightMinAlphaTotalDeg(free_flight, release[static_cast<std::size_t>(k)], qbar, v,
+                                                p.free_flight_s, p.free_step_s, &out.steps, bar);
+    if (best < 0 || s > out.score_best_deg || (s == out.score_best_deg && k < best)) {
+      out.score_best_deg = s;
+      best = k;
     }
     ++out.candidates;
+    return s;
+  };
+  out.score_now_deg = score(0);
+  const double hint_k = std::isfinite(hint_s) ? std::round(hint_s / spacing) : -1.0;
+  const int hinted = hint_k >= 1.0 && hint_k < static_cast<double>(candidates) ? static_cast<int>(hint_k) : 0;
+  if (hinted > 0) score(hinted);
+  for (int k = 1; k < candidates; ++k) {
+    if (k != hinted) score(k);
   }
+  out.t_best_s = static_cast<double>(best) * spacing;
   return out;
 }
 
@@ -101,7 +124,11 @@ Decision RobustStrategy::step(const NavState& nav) {
   // than half a frame ahead: the next chance to command is a frame later).
   if (valid && nav.window.open) {
     const RotState start{nav.alpha_rad, nav.beta_rad, nav.p_radps, nav.q_radps, nav.r_radps};
-    const RobustPrediction pr = predictRobust(p, m_free_flight, start, nav.qbar_Pa, nav.vinf_mps, nav.window.time_to_close_s);
+    // The hint: the best candidate of the last frame, one frame nearer now (a search order only).
+    const double hint = m_last_best_s >= 0 ? m_last_best_s - p.period_s : -1.0;
+    const RobustPrediction pr =
+        predictRobust(p, m_free_flight, start, nav.qbar_Pa, nav.vinf_mps, nav.window.time_to_close_s, hint);
+    m_last_best_s = pr.candidates > 0 ? pr.t_best_s : -1.0;
     d.telemetry.t_go_s = pr.t_best_s;
     d.telemetry.t_go_known = pr.candidates > 0;
     d.telemetry.predictor_steps = pr.steps;

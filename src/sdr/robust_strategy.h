@@ -21,7 +21,7 @@ struct RobustParams {
   double candidate_spacing_s = 0.1;  // between candidate release-command times (a whole number of ride steps)
   double free_flight_s = 2.9;    // horizon of the free flight scored after each candidate release
   double free_step_s = 0.1;      // RK4 step of the free flight
-  int max_candidates = 64;       // bound on candidates per frame (the window up to 6.4 s at 0.1 s)
+  int max_candidates = 64;       // bound on candidates per frame (the window up to 6.3 s at 0.1 s); <= kMaxCandidates
   double period_s = 0.025;       // frame period: a best candidate less than half a frame ahead is now
 };
 
@@ -35,20 +35,28 @@ struct RobustPrediction {
 
 // The free flight after a release at `release_state` (the drogues gone): the smallest total angle
 // of attack over `horizon_s`, in degrees (eq. 32). RK4 at `step_s`; the minimum is taken at the
-// steps. `steps` (optional) counts them.
+// steps. `steps` (optional) counts them. With `give_up_at_deg`, the integration stops as soon as
+// the minimum is at or below it (a candidate that can no longer beat the best so far) and returns
+// that value.
 double freeFlightMinAlphaTotalDeg(const VehicleModel& free_flight, const RotState& release_state, double qbar_Pa,
-                                  double vinf_mps, double horizon_s, double step_s, int* steps = nullptr);
+                                  double vinf_mps, double horizon_s, double step_s, int* steps = nullptr,
+                                  double give_up_at_deg = -1.0);
+
+// Candidates per frame at most, whatever max_candidates says (their release states are kept in a
+// fixed array: no allocation).
+constexpr int kMaxCandidates = 128;
 
 // One frame's search over the candidates from `start` (the navigated state now) with
-// `window_left_s` of the window left.
+// `window_left_s` of the window left. `hint_s` (the command time, from now, of a candidate likely
+// to be best; negative: none) only orders the search: the result is the same with any hint.
 RobustPrediction predictRobust(const RobustParams& p, const VehicleModel& free_flight, const RotState& start,
-                               double qbar_Pa, double vinf_mps, double window_left_s);
+                               double qbar_Pa, double vinf_mps, double window_left_s, double hint_s = -1.0);
 
 class RobustStrategy final : public Strategy {
  public:
   explicit RobustStrategy(const RobustParams& p);
   const char* name() const override { return "robust"; }
-  void reset() override {}
+  void reset() override { m_last_best_s = -1.0; }
   Decision step(const NavState& nav) override;
   std::unique_ptr<Strategy> clone() const override { return std::make_unique<RobustStrategy>(*this); }
   const RobustParams& params() const { return m_params; }
@@ -56,6 +64,7 @@ class RobustStrategy final : public Strategy {
  private:
   RobustParams m_params;
   VehicleModel m_free_flight;  // the same vehicle without the drogues
+  double m_last_best_s = -1.0;  // the last frame's best candidate, from then (the search's hint)
 };
 
 }  // namespace chutesim::sdr

@@ -113,7 +113,8 @@ StrategyCallBench benchmarkStrategyCalls(const Model& model, const std::string& 
     nav.window.time_since_open_s = row[0] - open;
     nav.window.time_to_close_s = open + length - row[0];
     // Best of three identical calls: the cost of the computation, without the odd interruption of
-    // the operating system (both strategies are stateless, so repeating a call changes nothing).
+    // the operating system (repeating a call changes no decision: the predictor is stateless, and
+    // the robust strategy's memory only orders its search).
     double us = 1e300;
     for (int rep = 0; rep < 3; ++rep) {
       const auto start = std::chrono::steady_clock::now();

@@ -109,22 +109,47 @@ TEST_CASE("REQ-ROB-1 robust: the best candidate is the release whose free flight
   const RobustPrediction pr = predictRobust(p, free, start, kQbar, kVinf, 4.0);
   REQUIRE(pr.candidates == 41);  // now and every 0.1 s to the window's end
   CHECK(pr.score_best_deg >= pr.score_now_deg);
-  // An independent search: every candidate scored on its own from the same model.
-  double best = -1, t_best = -1;
-  RotState command = start;
+  // An independent search: every candidate scored in full, on its own, its release state the ride
+  // from the start integrated by its command time plus the latency (in 0.005 s steps, another step
+  // sequence than the strategy's: the states agree to RK4's error, far below the scores' margins).
+  double best = -1, second = -1, t_best = -1;
   for (int k = 0; k <= 40; ++k) {
-    if (k > 0) for (int i = 0; i < 4; ++i) command = rk4Step(p.vehicle, command, kQbar, kVinf, 0.025);
-    RotState release = command;
-    for (int i = 0; i < 2; ++i) release = rk4Step(p.vehicle, release, kQbar, kVinf, 0.025);  // 0.05 s of the 0.07 s latency
-    release = rk4Step(p.vehicle, release, kQbar, kVinf, 0.02);
+    RotState release = start;
+    const int n = static_cast<int>(std::lround((0.1 * k + p.latency_s) / 0.005));
+    for (int i = 0; i < n; ++i) release = rk4Step(p.vehicle, release, kQbar, kVinf, 0.005);
     const double score = freeFlightMinAlphaTotalDeg(free, release, kQbar, kVinf, p.free_flight_s, p.free_step_s);
     if (score > best) {
+      second = best;
       best = score;
       t_best = 0.1 * k;
+    } else {
+      second = std::max(second, score);
     }
   }
-  CHECK(pr.score_best_deg == best);
+  REQUIRE(best - second > 1e-3);  // a clear best, so the step sequences cannot swap the choice
+  CHECK(pr.score_best_deg == doctest::Approx(best).epsilon(1e-9));
   CHECK(pr.t_best_s == doctest::Approx(t_best).epsilon(1e-12));
+}
+
+TEST_CASE("REQ-ROB-4 robust: branch and bound and the hint change the work, never the choice") {
+  const RobustParams p = linearRobust();
+  const VehicleModel free = withoutDrogue(p.vehicle);
+  for (const double q_dps : {-20.0, -5.0, 3.0, 15.0}) {
+    CAPTURE(q_dps);
+    const RotState start{152.0 * kDeg, 2.0 * kDeg, 0.01, q_dps * kDeg, -0.03};
+    const RobustPrediction plain = predictRobust(p, free, start, kQbar, kVinf, 4.0);
+    int full_steps = 0;  // every candidate's horizon in full, for comparison
+    for (int k = 0; k < plain.candidates; ++k) full_steps += static_cast<int>(std::lround(p.free_flight_s / p.free_step_s));
+    CHECK(plain.steps < full_steps);
+    for (const double hint : {-1.0, 0.0, 0.3, plain.t_best_s, 2.6, 9.0}) {
+      CAPTURE(hint);
+      const RobustPrediction hinted = predictRobust(p, free, start, kQbar, kVinf, 4.0, hint);
+      CHECK(hinted.t_best_s == plain.t_best_s);
+      CHECK(hinted.score_best_deg == plain.score_best_deg);
+      CHECK(hinted.score_now_deg == plain.score_now_deg);
+      if (hint == plain.t_best_s) CHECK(hinted.steps <= plain.steps);
+    }
+  }
 }
 
 TEST_CASE("REQ-ROB-1 REQ-ROB-2 REQ-ROB-3 REQ-GEN-2 REQ-GEN-3: MC/DC of the robust decision") {
@@ -204,7 +229,7 @@ TEST_CASE("REQ-ROB-4 robust: no heap allocation across thousands of frames, and 
   }
   CHECK(chutesim::test::allocationCount() - before == 0);
   CHECK(releases > 0);
-  // 8 candidates at most: 7 x 4 ride steps, 8 x 3 latency steps and 8 x 29 free-flight steps.
-  CHECK(worst_candidates_steps <= 7 * 4 + 8 * 3 + 8 * 29);
+  // 8 candidates at most: 3 latency steps, 7 x 4 ride steps and 8 x 29 free-flight steps.
+  CHECK(worst_candidates_steps <= 3 + 7 * 4 + 8 * 29);
   CHECK(worst_candidates_steps > 0);
 }
