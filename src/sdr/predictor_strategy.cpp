@@ -86,7 +86,6 @@ Decision PredictorStrategy::step(const NavState& nav) {
   // REQ-PRED-5: navStateValid screens every field, the window's times included, before any
   // arithmetic on them; bad input is an event and no prediction.
   const bool valid = navStateValid(nav);
-  const bool closing = windowClosing(nav, p.period_s);
   if (!valid) d.events |= kEventInvalidInput;
   if (valid) d.telemetry.rss_rate_radps = std::sqrt(nav.q_radps * nav.q_radps + nav.r_radps * nav.r_radps);
 
@@ -113,11 +112,7 @@ Decision PredictorStrategy::step(const NavState& nav) {
 
   // REQ-PRED-6: every strategy releases on the last frame before the window closes, whatever the
   // input (a minimum due now on that frame is reported as such, above).
-  if (closing) {
-    d.release = true;
-    d.reason = ReleaseReason::kForcedAtClose;
-    d.events |= kEventForcedAtClose;
-  }
+  applyForcedClose(nav, p.period_s, d);
   return d;
 }
 

@@ -116,7 +116,6 @@ Decision RobustStrategy::step(const NavState& nav) {
   // REQ-ROB-2: every input is screened before any arithmetic on it; bad input is an event, never
   // a release by itself.
   const bool valid = navStateValid(nav);
-  const bool closing = windowClosing(nav, p.period_s);
   if (!valid) d.events |= kEventInvalidInput;
   if (valid) d.telemetry.rss_rate_radps = std::sqrt(nav.q_radps * nav.q_radps + nav.r_radps * nav.r_radps);
 
@@ -140,11 +139,7 @@ Decision RobustStrategy::step(const NavState& nav) {
   }
 
   // REQ-ROB-3 (REQ-GEN-3): release forced on the last frame before the window closes.
-  if (closing) {
-    d.release = true;
-    d.reason = ReleaseReason::kForcedAtClose;
-    d.events |= kEventForcedAtClose;
-  }
+  applyForcedClose(nav, p.period_s, d);
   return d;
 }
 

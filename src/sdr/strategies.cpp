@@ -17,14 +17,6 @@ double pitchPercent(const PeakTracker& pitch) {
   return percentKnown(pitch) ? 2.0 * pitch.percent() - 100.0 : -200.0;
 }
 
-// REQ-GEN-3: when nothing else releases, the last frame before the window closes forces it.
-void applyForcedClose(const NavState& nav, double period_s, Decision& d) {
-  if (!d.release && windowClosing(nav, period_s)) {
-    d.release = true;
-    d.reason = ReleaseReason::kForcedAtClose;
-    d.events |= kEventForcedAtClose;
-  }
-}
 
 }  // namespace
 

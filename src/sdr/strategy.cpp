@@ -42,6 +42,14 @@ bool windowClosing(const NavState& nav, double period_s) {
   return nav.window.time_to_close_s < period_s;
 }
 
+void applyForcedClose(const NavState& nav, double period_s, Decision& d) {
+  if (!d.release && windowClosing(nav, period_s)) {
+    d.release = true;
+    d.reason = ReleaseReason::kForcedAtClose;
+    d.events |= kEventForcedAtClose;
+  }
+}
+
 const char* reasonName(ReleaseReason r) {
   switch (r) {
     case ReleaseReason::kNone: return "none";

@@ -33,4 +33,8 @@ bool navStateValid(const NavState& nav);
 // (`period_s`) is left, so the last frame before close commands it.
 bool windowClosing(const NavState& nav, double period_s);
 
+// REQ-GEN-3: when nothing else has released this frame, the last frame before the window closes
+// forces it (kForcedAtClose, kEventForcedAtClose), whatever the input.
+void applyForcedClose(const NavState& nav, double period_s, Decision& d);
+
 }  // namespace chutesim::sdr
