@@ -116,11 +116,13 @@ TEST_CASE("REQ-GEN-3: windowClosing is the last frame before close: open and les
 TEST_CASE("REQ-GEN-7: every release reason has its own name") {
   const ReleaseReason all[] = {ReleaseReason::kNone,         ReleaseReason::kWindowOpen,
                                ReleaseReason::kRssCondition, ReleaseReason::kRssAndPitch,
-                               ReleaseReason::kMinimumNow,   ReleaseReason::kForcedAtClose};
+                               ReleaseReason::kMinimumNow,   ReleaseReason::kBestOutcomeNow,
+                               ReleaseReason::kForcedAtClose};
   for (ReleaseReason a : all) {
     CHECK(std::string(reasonName(a)) != "unknown");
     for (ReleaseReason b : all)
       if (a != b) CHECK(std::string(reasonName(a)) != std::string(reasonName(b)));
   }
   CHECK(std::string(reasonName(ReleaseReason::kForcedAtClose)) == "forced_at_close");
+  CHECK(std::string(reasonName(ReleaseReason::kBestOutcomeNow)) == "best_outcome_now");
 }
