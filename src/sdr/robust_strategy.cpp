@@ -86,8 +86,10 @@ RobustPrediction predictRobust(const RobustParams& p, const VehicleModel& free_f
   int best = -1;
   const auto score = [&](int k) {
     const double bar = best < 0 ? -1.0 : k < best ? std::nextafter(out.score_best_deg, -1.0) : out.score_best_deg;
-    const double s = freeFlightMinAlphaTotalDeg(free_flight, release[static_cast<std::size_t>(k)], qbar, v,
-                                                p.free_flight_s, p.free_step_s, &out.steps, bar);
+    const double raw = freeFlightMinAlphaTotalDeg(free_flight, release[static_cast<std::size_t>(k)], qbar, v,
+                                                  p.free_flight_s, p.free_step_s, &out.steps, bar);
+    // A prediction that is not a number (a model gone wrong) scores below every real one (-1 deg).
+    const double s = std::isnan(raw) ? -1.0 : raw;
     if (best < 0 || s > out.score_best_deg || (s == out.score_best_deg && k < best)) {
       out.score_best_deg = s;
       best = k;
@@ -131,7 +133,9 @@ Decision RobustStrategy::step(const NavState& nav) {
     d.telemetry.t_go_s = pr.t_best_s;
     d.telemetry.t_go_known = pr.candidates > 0;
     d.telemetry.predictor_steps = pr.steps;
-    if (pr.candidates > 0 && pr.t_best_s >= 0 && pr.t_best_s < 0.5 * p.period_s) {
+    // Only a real score can release: with none (every prediction NaN) the strategy waits, and the
+    // close forces the release (REQ-ROB-3).
+    if (pr.candidates > 0 && pr.score_best_deg >= 0 && pr.t_best_s >= 0 && pr.t_best_s < 0.5 * p.period_s) {
       d.release = true;
       d.reason = ReleaseReason::kBestOutcomeNow;
       return d;

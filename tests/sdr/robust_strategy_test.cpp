@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "counting_allocator.h"
+#include "strict_test.h"
 #include "predictor_test_support.h"
 #include "sdr/robust_strategy.h"
 
@@ -232,4 +233,23 @@ TEST_CASE("REQ-ROB-4 robust: no heap allocation across thousands of frames, and 
   // 8 candidates at most: 3 latency steps, 7 x 4 ride steps and 8 x 29 free-flight steps.
   CHECK(worst_candidates_steps <= 3 + 7 * 4 + 8 * 29);
   CHECK(worst_candidates_steps > 0);
+}
+
+TEST_CASE("REQ-ROB-2 robust: a prediction that is not a number never releases by itself") {
+  RobustParams p = linearRobust();
+  p.vehicle.cm_alpha.y[0] = kNaN;  // a corrupt table: every prediction is NaN
+  p.vehicle.cm_alpha.y[1] = kNaN;
+  RobustStrategy s(p);
+  // The NaNs are compared on their way through (the test binary traps invalid operations; flight
+  // code would run on): the point here is the decision.
+  Decision d, last;
+  chutesim::test::withoutFpTraps([&] {
+    d = s.step(navAt(150.0, 5.0, 3.0));
+    last = s.step(navAt(150.0, 5.0, 0.01));
+  });
+  CHECK_FALSE(d.release);
+  CHECK(d.reason == ReleaseReason::kNone);
+  // The close still forces it.
+  CHECK(last.release);
+  CHECK(last.reason == ReleaseReason::kForcedAtClose);
 }
