@@ -85,9 +85,7 @@ Decision PredictorStrategy::step(const NavState& nav) {
   const PredictorParams& p = m_params;
   // REQ-PRED-5: navStateValid screens every field, the window's times included, before any
   // arithmetic on them; bad input is an event and no prediction.
-  const bool valid = navStateValid(nav);
-  if (!valid) d.events |= kEventInvalidInput;
-  if (valid) d.telemetry.rss_rate_radps = std::sqrt(nav.q_radps * nav.q_radps + nav.r_radps * nav.r_radps);
+  const bool valid = screenFrame(nav, d);
 
   // REQ-PRED-8: predict only while the window is open (nothing can be released before it).
   if (valid && nav.window.open) {

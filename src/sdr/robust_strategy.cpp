@@ -117,9 +117,7 @@ Decision RobustStrategy::step(const NavState& nav) {
   const RobustParams& p = m_params;
   // REQ-ROB-2: every input is screened before any arithmetic on it; bad input is an event, never
   // a release by itself.
-  const bool valid = navStateValid(nav);
-  if (!valid) d.events |= kEventInvalidInput;
-  if (valid) d.telemetry.rss_rate_radps = std::sqrt(nav.q_radps * nav.q_radps + nav.r_radps * nav.r_radps);
+  const bool valid = screenFrame(nav, d);
 
   // REQ-ROB-1: search only while the window is open; release when the best candidate is now (less
   // than half a frame ahead: the next chance to command is a frame later).

@@ -42,6 +42,15 @@ bool windowClosing(const NavState& nav, double period_s) {
   return nav.window.time_to_close_s < period_s;
 }
 
+bool screenFrame(const NavState& nav, Decision& d) {
+  if (!navStateValid(nav)) {
+    d.events |= kEventInvalidInput;
+    return false;
+  }
+  d.telemetry.rss_rate_radps = std::sqrt(nav.q_radps * nav.q_radps + nav.r_radps * nav.r_radps);
+  return true;
+}
+
 void applyForcedClose(const NavState& nav, double period_s, Decision& d) {
   if (!d.release && windowClosing(nav, period_s)) {
     d.release = true;

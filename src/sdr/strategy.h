@@ -33,6 +33,10 @@ bool navStateValid(const NavState& nav);
 // (`period_s`) is left, so the last frame before close commands it.
 bool windowClosing(const NavState& nav, double period_s);
 
+// REQ-GEN-2, the screen of a predicting strategy's frame: true when navStateValid(nav); else the
+// frame raises kEventInvalidInput. A valid frame reports its RSS rate sqrt(q^2 + r^2).
+bool screenFrame(const NavState& nav, Decision& d);
+
 // REQ-GEN-3: when nothing else has released this frame, the last frame before the window closes
 // forces it (kForcedAtClose, kEventForcedAtClose), whatever the input.
 void applyForcedClose(const NavState& nav, double period_s, Decision& d);
