@@ -188,9 +188,10 @@ int verbBench(const Arguments& a) {
     std::snprintf(line, sizeof line,
                   "  %-10s per call         at window start (whole window left): %.1f us median\n"
                   "                              across the window (%d calls): %.1f us median, %.1f us worst\n"
-                  "                              worst = %.2f %% of the %.0f ms frame\n",
+                  "                              worst = %.2f %% of the %.0f ms frame\n"
+                  "                              RK4 steps: %d in the worst call, %d at most; %.0f ns per step (median)\n",
                   (std::string(strategy) + ",").c_str(), p.start_us, p.calls, p.median_us, p.worst_us,
-                  100 * p.frame_fraction, 1000 * p.period_s);
+                  100 * p.frame_fraction, 1000 * p.period_s, p.worst_steps, p.max_steps, p.ns_per_step);
     std::cout << line;
   }
   return 0;

@@ -7,25 +7,12 @@
 #include <array>
 #include <cmath>
 
-#include "core/math_constants.h"
+#include "sdr/free_flight_score.h"
+#include "sdr/integration_steps.h"
+#include "sdr/ride_march.h"
 
 namespace chutesim::sdr {
 namespace {
-
-// Bound on the steps of one integration whatever the parameters (a 20 s horizon at 1 ms).
-constexpr int kMaxSteps = 20000;
-// A remainder below this fraction of a step is the rounding of a ratio, not a step to take.
-constexpr double kStepFraction = 1e-9;
-
-double alphaTotalDeg(const RotState& s) {
-  return std::acos(std::clamp(std::cos(s.alpha) * std::cos(s.beta), -1.0, 1.0)) * kRadToDeg;
-}
-
-int wholeSteps(double span_s, double step_s) {
-  if (!(step_s > 0) || !(span_s > 0)) return 0;
-  const double n = std::floor(span_s / step_s * (1.0 + kStepFraction));
-  return static_cast<int>(std::min(n, static_cast<double>(kMaxSteps)));
-}
 
 // `s` integrated by exactly `span_s`: whole steps of `h`, then the remainder.
 RotState integrate(const VehicleModel& m, RotState s, double qbar, double v, double span_s, double h, int* steps) {
@@ -42,67 +29,64 @@ RotState integrate(const VehicleModel& m, RotState s, double qbar, double v, dou
 
 }  // namespace
 
-double freeFlightMinAlphaTotalDeg(const VehicleModel& m, const RotState& s0, double qbar, double v, double horizon_s,
-                                  double h, int* steps, double give_up_at_deg) {
-  RotState s = s0;
-  double lowest = alphaTotalDeg(s);
-  const int n = wholeSteps(horizon_s, h);
-  int taken = 0;
-  while (taken < n && lowest > give_up_at_deg) {
-    s = rk4Step(m, s, qbar, v, h);
-    lowest = std::min(lowest, alphaTotalDeg(s));
-    ++taken;
-  }
-  if (steps != nullptr) *steps += taken;
-  return lowest;
-}
-
 RobustPrediction predictRobust(const RobustParams& p, const VehicleModel& free_flight, const RotState& start,
                                double qbar, double v, double window_left_s, double hint_s) {
   RobustPrediction out;
-  const double h = p.ride_step_s;
-  if (!(h > 0) || !std::isfinite(h)) return out;
-  const int per_candidate = std::max(1, static_cast<int>(std::lround(p.candidate_spacing_s / h)));
-  const double spacing = static_cast<double>(per_candidate) * h;
+  const double h = p.ride_step_s, spacing = p.candidate_spacing_s;
+  if (!(h > 0) || !std::isfinite(h) || !(spacing > 0) || !std::isfinite(spacing)) return out;
   const double window = std::isfinite(window_left_s) && window_left_s > 0 ? window_left_s : 0.0;
   const int candidates = std::min(wholeSteps(window, spacing) + 1, std::clamp(p.max_candidates, 1, kMaxCandidates));
   const double latency = std::isfinite(p.latency_s) && p.latency_s > 0 ? p.latency_s : 0.0;
 
   // The physical release states of the candidates. The ride is autonomous (constant q and V), so
   // the release state of a command at t_k is the state at t_k + latency of the ride from now: one
-  // march from the start integrated by the latency (as the predictor's t = 0 point, REQ-PRED-3).
+  // march from the start integrated by the latency (as the predictor's t = 0 point, REQ-PRED-3),
+  // read at every candidate (ride_march.h).
   std::array<RotState, kMaxCandidates> release;
-  release[0] = integrate(p.vehicle, start, qbar, v, latency, h, &out.steps);
-  for (int k = 1; k < candidates; ++k) {
-    release[static_cast<std::size_t>(k)] =
-        integrate(p.vehicle, release[static_cast<std::size_t>(k - 1)], qbar, v, spacing, h, &out.steps);
-  }
+  RideMarch ride(p.vehicle, integrate(p.vehicle, start, qbar, v, latency, h, &out.steps), qbar, v, h, &out.steps);
+  for (int k = 0; k < candidates; ++k) release[static_cast<std::size_t>(k)] = ride.at(static_cast<double>(k) * spacing);
 
-  // Branch and bound over the free flights. Now is scored in full (its score is reported); then the
-  // hint (last frame's best, a frame on), which usually sets the bar high at once; then the rest in
-  // order. A candidate stops as soon as its minimum falls to the bar: it cannot win. Ties go to
-  // the earliest (waiting for the same outcome gains nothing), so a candidate earlier than the best
-  // so far stops only below the bar. The choice is that of scoring every candidate in full.
+  // Branch and bound over the free flights. A candidate's score is at most its total angle of
+  // attack at release (the minimum is taken from t = 0), so that angle orders the search and prunes
+  // it. Now is scored first and in full (its score is reported); then the hint (last frame's best, a
+  // frame on; the last candidate when the hint has passed the window's end), which usually sets the
+  // bar high at once; then the rest from the highest angle at release down. A candidate stops as
+  // soon as its minimum falls to the bar: it cannot win; one whose angle at release is already at
+  // the bar takes no step. Ties go to the earliest (waiting for the same outcome gains nothing), so
+  // a candidate earlier than the best so far stops only below the bar. The choice is that of
+  // scoring every candidate in full, in any order.
+  std::array<double, kMaxCandidates> at_release;
+  std::array<int, kMaxCandidates> order;
+  for (int k = 0; k < candidates; ++k) {
+    at_release[static_cast<std::size_t>(k)] = alphaTotalDeg(release[static_cast<std::size_t>(k)]);
+    order[static_cast<std::size_t>(k)] = k;
+  }
+  const double hint_k = std::isfinite(hint_s) ? std::round(hint_s / spacing) : -1.0;
+  const int hinted = hint_k >= 1.0 ? static_cast<int>(std::min(hint_k, static_cast<double>(candidates - 1))) : 0;
+  if (hinted > 0) std::swap(order[1], order[static_cast<std::size_t>(hinted)]);
+  const int first_sorted = hinted > 0 ? 2 : 1;
+  if (first_sorted < candidates) {
+    std::sort(order.begin() + first_sorted, order.begin() + candidates, [&](int a, int b) {
+      const double ha = at_release[static_cast<std::size_t>(a)], hb = at_release[static_cast<std::size_t>(b)];
+      return ha > hb || (ha == hb && a < b);
+    });
+  }
   int best = -1;
-  const auto score = [&](int k) {
+  for (int i = 0; i < candidates; ++i) {
+    const int k = order[static_cast<std::size_t>(i)];
     const double bar = best < 0 ? -1.0 : k < best ? std::nextafter(out.score_best_deg, -1.0) : out.score_best_deg;
-    const double raw = freeFlightMinAlphaTotalDeg(free_flight, release[static_cast<std::size_t>(k)], qbar, v,
-                                                  p.free_flight_s, p.free_step_s, &out.steps, bar);
+    const double at = at_release[static_cast<std::size_t>(k)];
+    const double raw = at <= bar ? at
+                                 : freeFlightMinAlphaTotalDeg(free_flight, release[static_cast<std::size_t>(k)], qbar, v,
+                                                              p.free_flight_s, p.free_step_s, &out.steps, bar);
     // A prediction that is not a number (a model gone wrong) scores below every real one (-1 deg).
     const double s = std::isnan(raw) ? -1.0 : raw;
+    if (k == 0) out.score_now_deg = s;
     if (best < 0 || s > out.score_best_deg || (s == out.score_best_deg && k < best)) {
       out.score_best_deg = s;
       best = k;
     }
     ++out.candidates;
-    return s;
-  };
-  out.score_now_deg = score(0);
-  const double hint_k = std::isfinite(hint_s) ? std::round(hint_s / spacing) : -1.0;
-  const int hinted = hint_k >= 1.0 && hint_k < static_cast<double>(candidates) ? static_cast<int>(hint_k) : 0;
-  if (hinted > 0) score(hinted);
-  for (int k = 1; k < candidates; ++k) {
-    if (k != hinted) score(k);
   }
   out.t_best_s = static_cast<double>(best) * spacing;
   return out;

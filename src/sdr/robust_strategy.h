@@ -9,6 +9,7 @@
 // Both phases fly the flight software's nominal Cmq(alpha_total) table (the dynamic damping the
 // predictor's model leaves out). The best candidate is always one that can still be commanded, so
 // the release never slides out of the window.
+#include "sdr/free_flight_score.h"
 #include "sdr/simplified_dynamics.h"
 #include "sdr/strategy.h"
 
@@ -17,10 +18,10 @@ namespace chutesim::sdr {
 struct RobustParams {
   VehicleModel vehicle;          // under the drogues, with cmq_alpha_total filled
   double latency_s = 0.070;      // command to cutters
-  double ride_step_s = 0.025;    // RK4 step of the ride under the drogues
-  double candidate_spacing_s = 0.1;  // between candidate release-command times (a whole number of ride steps)
+  double ride_step_s = 0.15;     // RK4 step of the ride under the drogues (states between steps interpolated)
+  double candidate_spacing_s = 0.1;  // between candidate release-command times
   double free_flight_s = 2.9;    // horizon of the free flight scored after each candidate release
-  double free_step_s = 0.1;      // RK4 step of the free flight
+  double free_step_s = 0.3;      // longest RK4 step of the free flight (equal steps that end at the horizon)
   int max_candidates = 64;       // bound on candidates per frame (the window up to 6.3 s at 0.1 s); <= kMaxCandidates
   double period_s = 0.025;       // frame period: a best candidate less than half a frame ahead is now
 };
@@ -32,15 +33,6 @@ struct RobustPrediction {
   int candidates = 0;
   int steps = 0;                 // RK4 steps of the ride and of every free flight
 };
-
-// The free flight after a release at `release_state` (the drogues gone): the smallest total angle
-// of attack over `horizon_s`, in degrees (eq. 32). RK4 at `step_s`; the minimum is taken at the
-// steps. `steps` (optional) counts them. With `give_up_at_deg`, the integration stops as soon as
-// the minimum is at or below it (a candidate that can no longer beat the best so far) and returns
-// that value.
-double freeFlightMinAlphaTotalDeg(const VehicleModel& free_flight, const RotState& release_state, double qbar_Pa,
-                                  double vinf_mps, double horizon_s, double step_s, int* steps = nullptr,
-                                  double give_up_at_deg = -1.0);
 
 // Candidates per frame at most, whatever max_candidates says (their release states are kept in a
 // fixed array: no allocation).

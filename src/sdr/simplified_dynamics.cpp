@@ -106,16 +106,19 @@ RotState derivative(const VehicleModel& m, const RotState& s, double qbar_Pa, do
   const double* r = m.attach_m;
 
   // eq. 9: the freestream in body axes; eq. 1: the chute force opposes the attach point's air velocity.
-  double w_x_r[3];
-  cross(w, r, w_x_r);
-  const double u[3] = {vinf_mps * cb * ca + w_x_r[0], vinf_mps * sb + w_x_r[1], vinf_mps * cb * sa + w_x_r[2]};
-  const double speed = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  // Without a chute (the free flight after release) there is no force to compute.
   double f[3] = {0.0, 0.0, 0.0};
-  if (speed > kMinAttachSpeed_mps) {
-    const double scale = -qbar_Pa * m.chute_drag_area_m2 / speed;
-    f[0] = scale * u[0];
-    f[1] = scale * u[1];
-    f[2] = scale * u[2];
+  if (m.chute_drag_area_m2 != 0.0) {
+    double w_x_r[3];
+    cross(w, r, w_x_r);
+    const double u[3] = {vinf_mps * cb * ca + w_x_r[0], vinf_mps * sb + w_x_r[1], vinf_mps * cb * sa + w_x_r[2]};
+    const double speed = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    if (speed > kMinAttachSpeed_mps) {
+      const double scale = -qbar_Pa * m.chute_drag_area_m2 / speed;
+      f[0] = scale * u[0];
+      f[1] = scale * u[1];
+      f[2] = scale * u[2];
+    }
   }
 
   // eq. 7: static aerodynamic moments about the CG plus the chute moment R x F.
@@ -146,8 +149,12 @@ RotState derivative(const VehicleModel& m, const RotState& s, double qbar_Pa, do
 }
 
 RotState rk4Step(const VehicleModel& m, const RotState& s, double qbar_Pa, double vinf_mps, double h) {
+  return rk4StepFrom(m, s, derivative(m, s, qbar_Pa, vinf_mps), qbar_Pa, vinf_mps, h);
+}
+
+RotState rk4StepFrom(const VehicleModel& m, const RotState& s, const RotState& k1, double qbar_Pa, double vinf_mps,
+                     double h) {
   // Classical fourth-order Runge-Kutta.
-  const RotState k1 = derivative(m, s, qbar_Pa, vinf_mps);
   const RotState k2 = derivative(m, axpy(s, 0.5 * h, k1), qbar_Pa, vinf_mps);
   const RotState k3 = derivative(m, axpy(s, 0.5 * h, k2), qbar_Pa, vinf_mps);
   const RotState k4 = derivative(m, axpy(s, h, k3), qbar_Pa, vinf_mps);

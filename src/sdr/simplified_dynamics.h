@@ -49,5 +49,8 @@ struct RotState {
 RotState derivative(const VehicleModel& m, const RotState& s, double qbar_Pa, double vinf_mps);
 // One classical RK4 step of h seconds.
 RotState rk4Step(const VehicleModel& m, const RotState& s, double qbar_Pa, double vinf_mps, double h);
+// The same step given its first stage k1 = derivative(m, s, ...) (computed already by the caller).
+RotState rk4StepFrom(const VehicleModel& m, const RotState& s, const RotState& k1, double qbar_Pa, double vinf_mps,
+                     double h);
 
 }  // namespace chutesim::sdr

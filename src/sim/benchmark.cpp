@@ -97,7 +97,7 @@ StrategyCallBench benchmarkStrategyCalls(const Model& model, const std::string& 
   if (!predictor) return b;
   b.period_s = 1.0 / model.scene.release.rate_hz;
   const double open = r.window_open_time_s, length = model.scene.sequence.window.length_s;
-  std::vector<double> all, at_start;
+  std::vector<double> all, at_start, per_step_ns;
   for (const std::vector<double>& row : sink.rows) {
     if (row[0] < open || row[0] >= open + length) continue;
     sdr::NavState nav;
@@ -112,16 +112,23 @@ StrategyCallBench benchmarkStrategyCalls(const Model& model, const std::string& 
     nav.window.open = true;
     nav.window.time_since_open_s = row[0] - open;
     nav.window.time_to_close_s = open + length - row[0];
-    // Best of three identical calls: the cost of the computation, without the odd interruption of
-    // the operating system (repeating a call changes no decision: the predictor is stateless, and
-    // the robust strategy's memory only orders its search).
+    // Best of three identical calls, each from the strategy's state before this frame (a copy made
+    // outside the timing): the cost of the computation, without the odd interruption of the
+    // operating system. Then the frame is flown once more for real, so the next frame starts from
+    // the state a flight would have (the robust strategy's memory orders its search).
     double us = 1e300;
+    int steps = 0;
     for (int rep = 0; rep < 3; ++rep) {
+      const std::unique_ptr<sdr::Strategy> copy = predictor->clone();
       const auto start = std::chrono::steady_clock::now();
-      const sdr::Decision d = predictor->step(nav);
+      const sdr::Decision d = copy->step(nav);
       us = std::min(us, 1e6 * seconds(start));
-      (void)d;
+      steps = d.telemetry.predictor_steps;
     }
+    (void)predictor->step(nav);
+    if (all.empty() || us > *std::max_element(all.begin(), all.end())) b.worst_steps = steps;
+    b.max_steps = std::max(b.max_steps, steps);
+    if (steps > 0) per_step_ns.push_back(1e3 * us / steps);
     all.push_back(us);
     if (nav.window.time_since_open_s < 0.1) at_start.push_back(us);
   }
@@ -135,6 +142,7 @@ StrategyCallBench benchmarkStrategyCalls(const Model& model, const std::string& 
   b.median_us = median(all);
   b.worst_us = all.empty() ? 0.0 : *std::max_element(all.begin(), all.end());
   b.frame_fraction = b.worst_us * 1e-6 / b.period_s;
+  b.ns_per_step = median(per_step_ns);
   return b;
 }
 

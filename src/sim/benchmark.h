@@ -32,6 +32,9 @@ struct StrategyCallBench {
   double worst_us = 0;
   double frame_fraction = 0;   // worst / the frame period
   double period_s = 0.025;
+  int worst_steps = 0;         // RK4 steps of the model in the worst call
+  int max_steps = 0;           // and the most in any call
+  double ns_per_step = 0;      // median over the calls of the cost of one RK4 step
 };
 StrategyCallBench benchmarkStrategyCalls(const Model& model, const std::string& strategy);
 

@@ -73,11 +73,11 @@ sdr::RobustParams robustParams(const Model& model) {
   }
   cmq.finalize();
   p.latency_s = predictor.latency_s;
-  // The ride is marched at 0.05 s, two steps between candidates: RK4's state error over a 5 s
-  // window is then about 7e-6 rad (fourth order from the 2.6e-6 measured at 0.04 s, src/sdr/README.md
-  // REQ-PRED-2), far below navigation's resolution, while the march is the larger part of a frame's
-  // work once branch and bound has cut the free flights short.
-  p.ride_step_s = 0.05;
+  // The ride is marched in 0.15 s steps and read between them (ride_march.h): the scores then agree
+  // with a 1 ms march within 0.008 deg for candidates up to 1 s ahead and 0.041 deg at 6.3 s
+  // (src/sdr/README.md, REQ-ROB-4), far below navigation's resolution; the free flight keeps its
+  // default, steps of at most 0.3 s with the minimum of the interpolant (within 0.006 deg).
+  p.ride_step_s = 0.15;
   // About one free-flight half period (II.D, eq. 25 with no drogue): the first swing after release.
   p.free_flight_s = 0.5 * model.derived.period_free_alpha_s;
   p.period_s = predictor.period_s;

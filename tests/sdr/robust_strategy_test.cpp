@@ -66,18 +66,25 @@ double fineMinAlphaTotalDeg(const VehicleModel& m, RotState s, double horizon_s)
 }  // namespace
 
 TEST_CASE("REQ-ROB-5 robust: the free-flight score is the closed-form minimum of an undamped swing") {
-  // Free flight about the 165 deg trim with the linear Cm slope: alpha = 165 - A cos(w t) from
-  // rest at 165 - A, so the smallest total AoA is 165 - A, reached at the start and after a period.
-  const VehicleModel free = withoutDrogue(linearParams().vehicle);
+  // Free flight about the 165 deg trim with the linear Cm slope, in the pitch plane (no yaw moment
+  // at zero sideslip, so beta stays 0 and the total angle is alpha): alpha = 165 - A cos(w t) from
+  // rest at 165 + A, so the smallest total AoA is 165 - A, reached half a period on.
+  VehicleModel free = withoutDrogue(linearParams().vehicle);
+  free.cn_beta.y[0] = -0.107 * free.cn_beta.x[0];
+  free.cn_beta.y[1] = -0.107 * free.cn_beta.x[1];
+  const double w = std::sqrt(0.111 * kQbar * 19.87 * 5.03 / 21000.0);  // 1.1 rad/s, period 5.7 s
+  const double horizon = kPi / w + 0.2;
   for (const double amplitude : {5.0, 10.0, 14.0}) {
     CAPTURE(amplitude);
     const RotState start{(165.0 + amplitude) * kDeg, 0.0, 0.0, 0.0, 0.0};
-    // Half a period from 165 + A reaches 165 - A; the score is taken at the 0.1 s steps, within
-    // A (1 - cos(w h / 2)) of the true minimum: 5e-3 of A at w = 1.1 rad/s (period 5.7 s).
-    const double w = std::sqrt(0.111 * kQbar * 19.87 * 5.03 / 21000.0);
-    const double half_period = kPi / w;
-    const double score = freeFlightMinAlphaTotalDeg(free, start, kQbar, kVinf, half_period + 0.2, 0.1);
-    CHECK(std::abs(score - (165.0 - amplitude)) <= 0.005 * amplitude);
+    // At the flight step (11 steps of 0.28 s over the horizon, w h = 0.3): the cubic interpolant's
+    // error near the minimum is at most h^4 / 384 |f''''| = (w h)^4 / 384 A = 2e-5 A, and RK4's
+    // amplitude error n (w h)^6 / 144 = 5e-5 A; 2e-4 A holds both with margin. A step ten times
+    // finer agrees to 1e-6 A (the same terms, 1e4 and 1e6 times smaller).
+    const double score = freeFlightMinAlphaTotalDeg(free, start, kQbar, kVinf, horizon, 0.3);
+    CHECK(std::abs(score - (165.0 - amplitude)) <= 2e-4 * amplitude);
+    CHECK(std::abs(freeFlightMinAlphaTotalDeg(free, start, kQbar, kVinf, horizon, 0.03) - (165.0 - amplitude)) <=
+          1e-6 * amplitude);
   }
 }
 
@@ -95,9 +102,13 @@ TEST_CASE("REQ-ROB-5 robust: the free-flight score against an independent fine i
     CAPTURE(q_dps);
     const RotState start{150.0 * kDeg, 4.0 * kDeg, 0.02, q_dps * kDeg, 0.05};
     const double fine = fineMinAlphaTotalDeg(m, start, 3.0);
-    // RK4 at 0.1 s against the midpoint rule at 0.1 ms: the difference is the sampling of the
-    // minimum at 0.1 s (above: < 0.1 deg for swings under 20 deg) plus RK4's error, far smaller.
-    CHECK(std::abs(freeFlightMinAlphaTotalDeg(m, start, kQbar, kVinf, 3.0, 0.1) - fine) <= 0.1);
+    // RK4 at the flight step (0.3 s) with the cubic interpolant's minimum against the midpoint
+    // rule at 0.1 ms sampled at every step. Both are fourth order on a smooth right-hand side (the
+    // case above: 2e-4 A); the damping table's kinks lower the order where the swing crosses a node
+    // (150 deg here). 0.01 deg bounds that: on the vehicle's own tables the measured worst over a
+    // window of candidates is 6e-3 deg (src/sdr/README.md, REQ-ROB-5).
+    const double score = freeFlightMinAlphaTotalDeg(m, start, kQbar, kVinf, 3.0, 0.3);
+    CHECK(std::abs(score - fine) <= 0.01);
   }
 }
 
@@ -111,8 +122,9 @@ TEST_CASE("REQ-ROB-1 robust: the best candidate is the release whose free flight
   REQUIRE(pr.candidates == 41);  // now and every 0.1 s to the window's end
   CHECK(pr.score_best_deg >= pr.score_now_deg);
   // An independent search: every candidate scored in full, on its own, its release state the ride
-  // from the start integrated by its command time plus the latency (in 0.005 s steps, another step
-  // sequence than the strategy's: the states agree to RK4's error, far below the scores' margins).
+  // from the start integrated by its command time plus the latency in 0.005 s steps (not the
+  // strategy's march of 0.15 s steps read between nodes). The march's states agree within 1e-3
+  // (rad, rad/s; ride_march_test.cpp), which moves a score by at most about 0.06 deg.
   double best = -1, second = -1, t_best = -1;
   for (int k = 0; k <= 40; ++k) {
     RotState release = start;
@@ -127,8 +139,8 @@ TEST_CASE("REQ-ROB-1 robust: the best candidate is the release whose free flight
       second = std::max(second, score);
     }
   }
-  REQUIRE(best - second > 1e-3);  // a clear best, so the step sequences cannot swap the choice
-  CHECK(pr.score_best_deg == doctest::Approx(best).epsilon(1e-9));
+  REQUIRE(best - second > 0.12);  // a clear best, so the two marches cannot swap the choice
+  CHECK(std::abs(pr.score_best_deg - best) <= 0.06);
   CHECK(pr.t_best_s == doctest::Approx(t_best).epsilon(1e-12));
 }
 
