@@ -7,7 +7,6 @@
 #include <array>
 #include <cmath>
 
-#include "core/math_constants.h"
 #include "sdr/free_flight_score.h"
 #include "sdr/integration_steps.h"
 #include "sdr/ride_march.h"
@@ -93,16 +92,7 @@ RobustPrediction predictRobust(const RobustParams& p, const VehicleModel& free_f
   return out;
 }
 
-namespace {
-AirDataBiasParams biasParams(const RobustParams& p) {
-  AirDataBiasParams b = p.air_data;
-  b.period_s = p.period_s;
-  return b;
-}
-}  // namespace
-
-RobustStrategy::RobustStrategy(const RobustParams& p)
-    : m_params(p), m_free_flight(p.vehicle), m_bias(biasParams(p)) {
+RobustStrategy::RobustStrategy(const RobustParams& p) : m_params(p), m_free_flight(p.vehicle) {
   m_free_flight.chute_drag_area_m2 = 0.0;  // after release the drogues are gone
 }
 
@@ -112,18 +102,11 @@ Decision RobustStrategy::step(const NavState& nav) {
   // REQ-ROB-2: every input is screened before any arithmetic on it; bad input is an event, never
   // a release by itself.
   const bool valid = screenFrame(nav, d);
-  if (valid) m_bias.update(nav);
 
   // REQ-ROB-1: search only while the window is open; release when the best candidate is now (less
   // than half a frame ahead: the next chance to command is a frame later).
   if (valid && nav.window.open) {
-    RotState start{nav.alpha_rad, nav.beta_rad, nav.p_radps, nav.q_radps, nav.r_radps};
-    if (p.correct_air_data) {
-      // IV.C: the navigated angles less the air-data bias estimate (zero until it has settled).
-      start.alpha = std::remainder(start.alpha - m_bias.alphaBias(), kTwoPi);
-      if (start.alpha < 0) start.alpha += kTwoPi;
-      start.beta -= m_bias.betaBias();
-    }
+    const RotState start{nav.alpha_rad, nav.beta_rad, nav.p_radps, nav.q_radps, nav.r_radps};
     // The hint: the best candidate of the last frame, one frame nearer now (a search order only).
     const double hint = m_last_best_s >= 0 ? m_last_best_s - p.period_s : -1.0;
     const RobustPrediction pr =

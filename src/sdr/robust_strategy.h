@@ -9,7 +9,6 @@
 // Both phases fly the flight software's nominal Cmq(alpha_total) table (the dynamic damping the
 // predictor's model leaves out). The best candidate is always one that can still be commanded, so
 // the release never slides out of the window.
-#include "sdr/air_data_bias.h"
 #include "sdr/free_flight_score.h"
 #include "sdr/simplified_dynamics.h"
 #include "sdr/strategy.h"
@@ -25,8 +24,6 @@ struct RobustParams {
   double free_step_s = 0.3;      // longest RK4 step of the free flight (equal steps that end at the horizon)
   int max_candidates = 64;       // bound on candidates per frame (the window up to 6.3 s at 0.1 s); <= kMaxCandidates
   double period_s = 0.025;       // frame period: a best candidate less than half a frame ahead is now
-  bool correct_air_data = true;  // subtract the air-data bias estimate (IV.C) from the navigated angles
-  AirDataBiasParams air_data;    // its hang attitude and averaging (period_s is set from period_s above)
 };
 
 struct RobustPrediction {
@@ -51,10 +48,7 @@ class RobustStrategy final : public Strategy {
  public:
   explicit RobustStrategy(const RobustParams& p);
   const char* name() const override { return "robust"; }
-  void reset() override {
-    m_last_best_s = -1.0;
-    m_bias.reset();
-  }
+  void reset() override { m_last_best_s = -1.0; }
   Decision step(const NavState& nav) override;
   std::unique_ptr<Strategy> clone() const override { return std::make_unique<RobustStrategy>(*this); }
   const RobustParams& params() const { return m_params; }
@@ -63,7 +57,6 @@ class RobustStrategy final : public Strategy {
   RobustParams m_params;
   VehicleModel m_free_flight;  // the same vehicle without the drogues
   double m_last_best_s = -1.0;  // the last frame's best candidate, from then (the search's hint)
-  AirDataBias m_bias;           // the air-data bias estimate, from every valid frame
 };
 
 }  // namespace chutesim::sdr

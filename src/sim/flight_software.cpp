@@ -81,12 +81,6 @@ sdr::RobustParams robustParams(const Model& model) {
   // About one free-flight half period (II.D, eq. 25 with no drogue): the first swing after release.
   p.free_flight_s = 0.5 * model.derived.period_free_alpha_s;
   p.period_s = predictor.period_s;
-  // IV.C: the hang attitude the air-data bias is measured against, the model's own balance under
-  // the drogues near the scene's derived hang angle.
-  const sdr::RotState hang = sdr::hangAttitude(p.vehicle, model.derived.hang_alpha_deg * kDegToRad,
-                                               model.derived.qbar_Pa, model.derived.descent_speed_mps);
-  p.air_data.hang_alpha_rad = hang.alpha;
-  p.air_data.hang_beta_rad = hang.beta;
   return p;
 }
 
