@@ -291,6 +291,30 @@ def predictor_figure(series, folder, case):
     return save(fig, folder, f"case_{case}_predictor.png")
 
 
+def robust_figure(series, folder, case):
+    """The robust strategy's scores (eq. 32 after each candidate release) and its time to go."""
+    keep = span(series, 2, 1)
+    t = series["t_s"][keep]
+    now = series["sdr_score_now_deg"][keep]
+    best = series["sdr_score_best_deg"][keep]
+    t_go = series["sdr_t_go_s"][keep]
+    valid = np.isfinite(now) & np.isfinite(best)
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    ax1.plot(t[valid], now[valid], color=colour("robust"), label="after a release now")
+    ax1.plot(t[valid], best[valid], color="k", linestyle="--", label="after the best release left in the window")
+    ax1.set_ylabel("predicted min total AoA, eq. 32 (deg)")
+    ax1.legend(fontsize=8)
+    ax2.plot(t[valid], t_go[valid], color=colour("robust"))
+    ax2.set_ylabel("time to go to the best release (s)")
+    ax2.set_xlabel("time (s)")
+    for ax in (ax1, ax2):
+        mark_window(ax, series)
+        ax.grid(alpha=0.3)
+    ax1.set_title(f"case {case}: robust strategy, the outcome of each reachable release", fontsize=10)
+    ax2.set_title("dotted: window open; dashed: release command", fontsize=8)
+    return save(fig, folder, f"case_{case}_robust.png")
+
+
 def percentages_figure(baseline, modified, folder, case, summary_scene):
     """Figures 10 and 12: the RSS-rate percentage (baseline) and the pitch-rate percentage (modified)."""
     panels = [(s, d) for s, d in (("baseline", baseline), ("modified", modified)) if d is not None]
@@ -432,6 +456,8 @@ def main():
                                                     release)))
         if "predictor" in series:
             case_figures.append(("Numeric predictor (paper figure 15)", predictor_figure(series["predictor"], folder, case)))
+        if "robust" in series and "sdr_score_now_deg" in series["robust"]:
+            case_figures.append(("Robust strategy: predicted outcomes", robust_figure(series["robust"], folder, case)))
 
     report = [f"# Campaign report: {os.path.basename(manifest['scene'])}", "",
               f"Scene `{manifest['scene']}`, seed {manifest['seed']}, {summary['cases']} cases, strategies "

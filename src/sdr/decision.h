@@ -35,13 +35,16 @@ struct Telemetry {
   double t_go_s = -1;          // predictor: time to go to the minimum energy; -1 unknown
   double energy_now_J = -1;    // predictor: eq. 31 at the physical release state of a release now
   double energy_min_J = -1;    // predictor: the minimum over the rest of the window
-  int predictor_steps = 0;     // predictor: integration steps taken this frame
+  int predictor_steps = 0;     // predictor, robust: integration steps taken this frame
+  double score_now_deg = -1;   // robust: min total AoA after a release commanded now (eq. 32)
+  double score_best_deg = -1;  // robust: and after its best candidate (t_go_s ahead)
   // Which of the values above this frame computed (the numbers of the others mean nothing; the
   // recorder leaves their cells empty).
   bool rss_pct_known = false;
   bool pitch_pct_known = false;
   bool prediction_known = false;  // t_go_s, energy_now_J, energy_min_J
   bool t_go_known = false;        // t_go_s alone (robust: its best candidate, no energies)
+  bool score_known = false;       // score_now_deg, score_best_deg
 };
 
 struct Decision {

@@ -115,6 +115,9 @@ Decision RobustStrategy::step(const NavState& nav) {
     d.telemetry.t_go_s = pr.t_best_s;
     d.telemetry.t_go_known = pr.candidates > 0;
     d.telemetry.predictor_steps = pr.steps;
+    d.telemetry.score_now_deg = pr.score_now_deg;
+    d.telemetry.score_best_deg = pr.score_best_deg;
+    d.telemetry.score_known = pr.candidates > 0;
     // Only a real score can release: with none (every prediction NaN) the strategy waits, and the
     // close forces the release (REQ-ROB-3).
     if (pr.candidates > 0 && pr.score_best_deg >= 0 && pr.t_best_s >= 0 && pr.t_best_s < 0.5 * p.period_s) {

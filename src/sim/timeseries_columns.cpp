@@ -43,6 +43,8 @@ constexpr std::array kCapsuleColumns = {
     TimeseriesColumn{"sdr_t_go", "s", [](const RowInputs& in) { return known(in.telemetry.prediction_known || in.telemetry.t_go_known, in.telemetry.t_go_s); }},
     TimeseriesColumn{"sdr_energy_now", "J", [](const RowInputs& in) { return known(in.telemetry.prediction_known, in.telemetry.energy_now_J); }},
     TimeseriesColumn{"sdr_energy_min", "J", [](const RowInputs& in) { return known(in.telemetry.prediction_known, in.telemetry.energy_min_J); }},
+    TimeseriesColumn{"sdr_score_now", "deg", [](const RowInputs& in) { return known(in.telemetry.score_known, in.telemetry.score_now_deg); }},
+    TimeseriesColumn{"sdr_score_best", "deg", [](const RowInputs& in) { return known(in.telemetry.score_known, in.telemetry.score_best_deg); }},
 };
 
 constexpr std::array kCanopyColumns = {

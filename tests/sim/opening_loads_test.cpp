@@ -164,3 +164,38 @@ TEST_CASE("telemetry: navigation columns are the frame's own, and empty before t
   CHECK(before > 0);
   CHECK(frames > 100);
 }
+
+TEST_CASE("telemetry: the robust strategy's scores and time to go, from the window's first frame to the command") {
+  ScenarioSpec s = test::quiet(test::shippedScene("drogue_failure.xml"));
+  s.release.strategy = "robust";
+  const Model model = buildModel(s);
+  RowsSink sink;
+  RunOptions options;
+  options.sink = &sink;
+  const CaseResult result = Simulation(model, options).run();
+  REQUIRE(result.window_open_time_s > 0);
+  REQUIRE(result.release_command_time_s >= result.window_open_time_s);
+  const int t = sink.column("t_s"), now = sink.column("sdr_score_now_deg"), best = sink.column("sdr_score_best_deg");
+  const int tgo = sink.column("sdr_t_go_s"), energy = sink.column("sdr_energy_now_J");
+  int scored = 0;
+  for (const std::vector<double>& row : sink.rows) {
+    const auto at = [&row](int column) { return row[static_cast<size_t>(column)]; };
+    CHECK(std::isnan(at(energy)));  // no energies: robust scores outcomes
+    if (at(t) < result.window_open_time_s) {
+      CHECK(std::isnan(at(now)));  // no search before the window
+      continue;
+    }
+    REQUIRE_FALSE(std::isnan(at(now)));
+    // The best candidate is never worse than now, a total angle lies in [0, 180] deg, and the time
+    // to go is inside the window.
+    CHECK(at(best) >= at(now));
+    CHECK(at(now) >= 0.0);
+    CHECK(at(best) <= 180.0);
+    CHECK(at(tgo) >= 0.0);
+    CHECK(at(tgo) <= s.sequence.window.length_s);
+    ++scored;
+  }
+  CHECK(scored > 0);
+  // The command is the frame whose best candidate is now (or the window's last frame).
+  CHECK(result.release_reason == std::string("best_outcome_now"));
+}
