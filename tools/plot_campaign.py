@@ -267,52 +267,44 @@ def span(series, before, after):
     return (t >= lo) & (t <= hi)
 
 
-def predictor_figure(series, folder, case):
-    """Figure 15: the predictor's energy now and predicted minimum, and the time to go."""
+def prediction_figure(series, folder, case, strategy, columns, scale, labels, ylabel, t_go_label, title):
+    """A predicting strategy's value of a release now and of its best release, and the time to go."""
     keep = span(series, 2, 1)
     t = series["t_s"][keep]
-    e_now = series["sdr_energy_now_J"][keep]
-    e_min = series["sdr_energy_min_J"][keep]
+    now = series[columns[0]][keep] / scale
+    best = series[columns[1]][keep] / scale
     t_go = series["sdr_t_go_s"][keep]
-    valid = e_now >= 0
+    valid = np.isfinite(now) & np.isfinite(best) & (now >= 0)
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
-    ax1.plot(t[valid], e_now[valid] / 1e3, color=colour("predictor"), label="energy of a release now")
-    ax1.plot(t[valid], e_min[valid] / 1e3, color="k", linestyle="--", label="predicted minimum in the window")
-    ax1.set_ylabel("rotational energy metric, eq. 31 (kJ)")
+    ax1.plot(t[valid], now[valid], color=colour(strategy), label=labels[0])
+    ax1.plot(t[valid], best[valid], color="k", linestyle="--", label=labels[1])
+    ax1.set_ylabel(ylabel)
     ax1.legend(fontsize=8)
-    ax2.plot(t[valid], t_go[valid], color=colour("predictor"))
-    ax2.set_ylabel("time to go to the minimum (s)")
+    ax2.plot(t[valid], t_go[valid], color=colour(strategy))
+    ax2.set_ylabel(t_go_label)
     ax2.set_xlabel("time (s)")
     for ax in (ax1, ax2):
         mark_window(ax, series)
         ax.grid(alpha=0.3)
-    ax1.set_title(f"case {case}: numeric predictor (paper figure 15)", fontsize=10)
+    ax1.set_title(f"case {case}: {title}", fontsize=10)
     ax2.set_title("dotted: window open; dashed: release command", fontsize=8)
-    return save(fig, folder, f"case_{case}_predictor.png")
+    return save(fig, folder, f"case_{case}_{strategy}.png")
+
+
+def predictor_figure(series, folder, case):
+    """Figure 15: the predictor's energy now and predicted minimum, and the time to go."""
+    return prediction_figure(series, folder, case, "predictor", ("sdr_energy_now_J", "sdr_energy_min_J"), 1e3,
+                             ("energy of a release now", "predicted minimum in the window"),
+                             "rotational energy metric, eq. 31 (kJ)", "time to go to the minimum (s)",
+                             "numeric predictor (paper figure 15)")
 
 
 def robust_figure(series, folder, case):
     """The robust strategy's scores (eq. 32 after each candidate release) and its time to go."""
-    keep = span(series, 2, 1)
-    t = series["t_s"][keep]
-    now = series["sdr_score_now_deg"][keep]
-    best = series["sdr_score_best_deg"][keep]
-    t_go = series["sdr_t_go_s"][keep]
-    valid = np.isfinite(now) & np.isfinite(best)
-    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
-    ax1.plot(t[valid], now[valid], color=colour("robust"), label="after a release now")
-    ax1.plot(t[valid], best[valid], color="k", linestyle="--", label="after the best release left in the window")
-    ax1.set_ylabel("predicted min total AoA, eq. 32 (deg)")
-    ax1.legend(fontsize=8)
-    ax2.plot(t[valid], t_go[valid], color=colour("robust"))
-    ax2.set_ylabel("time to go to the best release (s)")
-    ax2.set_xlabel("time (s)")
-    for ax in (ax1, ax2):
-        mark_window(ax, series)
-        ax.grid(alpha=0.3)
-    ax1.set_title(f"case {case}: robust strategy, the outcome of each reachable release", fontsize=10)
-    ax2.set_title("dotted: window open; dashed: release command", fontsize=8)
-    return save(fig, folder, f"case_{case}_robust.png")
+    return prediction_figure(series, folder, case, "robust", ("sdr_score_now_deg", "sdr_score_best_deg"), 1.0,
+                             ("after a release now", "after the best release left in the window"),
+                             "predicted min total AoA, eq. 32 (deg)", "time to go to the best release (s)",
+                             "robust strategy, the outcome of each reachable release")
 
 
 def percentages_figure(baseline, modified, folder, case, summary_scene):

@@ -34,6 +34,14 @@ struct RowsSink : TimeseriesSink {
   }
 };
 
+// A straight run of `s` with every row recorded.
+CaseResult flyRecording(const ScenarioSpec& s, RowsSink& sink) {
+  const Model model = buildModel(s);
+  RunOptions options;
+  options.sink = &sink;
+  return Simulation(model, options).run();
+}
+
 }  // namespace
 
 TEST_CASE("opening loads: at infinite mass every stage pulls its opening-load factor Cx q CdS") {
@@ -128,11 +136,8 @@ TEST_CASE("telemetry: navigation columns are the frame's own, and empty before t
   ScenarioSpec s = test::quiet(test::shippedScene("drogue_failure.xml"));
   s.navigation.mode = NavMode::kPerfect;
   s.release.strategy = "modified";
-  const Model model = buildModel(s);
   RowsSink sink;
-  RunOptions options;
-  options.sink = &sink;
-  const CaseResult result = Simulation(model, options).run();
+  const CaseResult result = flyRecording(s, sink);
   REQUIRE(result.release_command_time_s > 0);
   const int t = sink.column("t_s"), alpha = sink.column("alpha_deg"), nav = sink.column("nav_alpha_deg");
   const int rss = sink.column("sdr_rss_pct"), pitch = sink.column("sdr_pitch_pct"), tgo = sink.column("sdr_t_go_s");
@@ -168,11 +173,8 @@ TEST_CASE("telemetry: navigation columns are the frame's own, and empty before t
 TEST_CASE("telemetry: the robust strategy's scores and time to go, from the window's first frame to the command") {
   ScenarioSpec s = test::quiet(test::shippedScene("drogue_failure.xml"));
   s.release.strategy = "robust";
-  const Model model = buildModel(s);
   RowsSink sink;
-  RunOptions options;
-  options.sink = &sink;
-  const CaseResult result = Simulation(model, options).run();
+  const CaseResult result = flyRecording(s, sink);
   REQUIRE(result.window_open_time_s > 0);
   REQUIRE(result.release_command_time_s >= result.window_open_time_s);
   const int t = sink.column("t_s"), now = sink.column("sdr_score_now_deg"), best = sink.column("sdr_score_best_deg");
