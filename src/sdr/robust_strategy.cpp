@@ -58,7 +58,10 @@ RobustPrediction predictRobust(const RobustParams& p, const VehicleModel& free_f
   std::array<double, kMaxCandidates> at_release;
   std::array<int, kMaxCandidates> order;
   for (int k = 0; k < candidates; ++k) {
-    at_release[static_cast<std::size_t>(k)] = alphaTotalDeg(release[static_cast<std::size_t>(k)]);
+    // A release state that is not a number scores -1 deg (below every real score, as below); so
+    // its bound, which also keeps the sort's order strict.
+    const double at = alphaTotalDeg(release[static_cast<std::size_t>(k)]);
+    at_release[static_cast<std::size_t>(k)] = std::isnan(at) ? -1.0 : at;
     order[static_cast<std::size_t>(k)] = k;
   }
   const double hint_k = std::isfinite(hint_s) ? std::round(hint_s / spacing) : -1.0;
