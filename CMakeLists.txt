@@ -13,6 +13,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # Determinism contract (see README): no -march=native, no fast-math, no FMA contraction,
 # so the same case gives the same bits on any x86-64 machine.
+# No path of this machine in any binary: __FILE__ and the debug information name the sources from
+# the project's root (an installed binary holds neither the source nor the build tree; issue 16).
+add_compile_options(-ffile-prefix-map=${PROJECT_SOURCE_DIR}/=)
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
                     -ffp-contract=off -fno-fast-math)
 
@@ -76,9 +79,18 @@ target_compile_definitions(chutesim_render PRIVATE GL_GLEXT_PROTOTYPES)
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(chutesim ${CLI_SOURCES})
 target_link_libraries(chutesim PRIVATE chutesim_render chutesim_mc chutesim_sim chutesim_scene chutesim_aero chutesim_core)
-# The plot script and the default capsule mesh are found beside the sources.
-target_compile_definitions(chutesim PRIVATE CHUTESIM_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools"
-                                            CHUTESIM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+# The shipped data (scenes, assets, plot scripts) is found at run time beside the executable
+# (src/cli/data_folder.h), never compiled in: share/chutesim/ of an installed prefix, or, in the
+# build tree, share/chutesim/ linked here to the sources.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/chutesim)
+foreach(folder scenes assets tools)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${CMAKE_BINARY_DIR}/share/chutesim/${folder} SYMBOLIC)
+endforeach()
+
+include(GNUInstallDirs)
+install(TARGETS chutesim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY scenes assets DESTINATION ${CMAKE_INSTALL_DATADIR}/chutesim)
+install(FILES tools/plot_campaign.py tools/plot_stress.py DESTINATION ${CMAKE_INSTALL_DATADIR}/chutesim/tools)
 
 if(CHUTESIM_FUZZ)
   foreach(target scene_reader aero_table)

@@ -64,5 +64,15 @@ add_test(NAME campaign_inputs
 add_test(NAME reference_cases
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/reference_cases.py $<TARGET_FILE:chutesim>)
 
+# The installed tree (issue 16): install, move the prefix, fly, plot and render from it.
+set(install_flavour release)
+if(CHUTESIM_SANITIZE)
+  set(install_flavour sanitized)
+endif()
+add_test(NAME install
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_install.py ${CMAKE_COMMAND}
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_work
+                 ${install_flavour})
+
 # The module graph on every #include (docs/architecture.md): header-only edges the link cannot see.
 add_test(NAME module_graph COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_module_graph.py ${PROJECT_SOURCE_DIR})

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/arguments.h"
+#include "cli/data_folder.h"
 #include "cli/verbs.h"
 #include "core/folder_lock.h"
 #include "core/input_error.h"
@@ -31,7 +32,11 @@ int main(int argc, char** argv) {
     return argc < 2 ? chutesim::kExitInputError : 0;
   }
   if (std::string(argv[1]) == "--version") {
-    std::cout << "chutesim " << CHUTESIM_VERSION << "\n";
+    const chutesim::cli::DataFolder data = chutesim::cli::locateDataFolder();
+    std::cout << "chutesim " << CHUTESIM_VERSION << "\n"
+              << "data: " << (data.path.empty() ? "not found in " + data.searched + " (set CHUTESIM_DATA_DIR)"
+                                                : data.path + " (" + data.origin + ")")
+              << "\n";
     return 0;
   }
   const std::string verb = argv[1];

@@ -12,6 +12,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "cli/data_folder.h"
 #include "core/csv_reader.h"
 #include "core/json_file.h"
 #include "core/number_format.h"
@@ -39,7 +40,7 @@ std::string defaultFontPath() {
 }
 
 std::string meshPathFor(const ScenarioSpec& scene) {
-  return scene.vehicle.mesh.empty() ? std::string(CHUTESIM_ASSETS_DIR) + "/mesh/capsule.obj" : scene.vehicle.mesh;
+  return scene.vehicle.mesh.empty() ? dataPath("assets/mesh/capsule.obj") : scene.vehicle.mesh;
 }
 
 RecordedRun flyForRender(const Model& model, std::uint64_t seed, const std::string& title) {

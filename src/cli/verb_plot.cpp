@@ -12,6 +12,7 @@
 
 #include "cli/arguments.h"
 #include "cli/child_process.h"
+#include "cli/data_folder.h"
 #include "cli/verbs.h"
 #include "core/output_file.h"
 #include "core/json_string.h"
@@ -31,7 +32,7 @@ namespace fs = std::filesystem;
 
 std::string plotScript() {
   if (const char* env = std::getenv("CHUTESIM_PLOT_SCRIPT")) return env;
-  return std::string(CHUTESIM_TOOLS_DIR) + "/plot_campaign.py";
+  return dataPath("tools/plot_campaign.py");
 }
 
 // The case that shows the algorithms apart best: the largest gain of the predictor over the

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "cli/arguments.h"
+#include "cli/data_folder.h"
 #include "cli/output_folder.h"
 #include "cli/child_process.h"
 #include "cli/progress_bar.h"
@@ -27,7 +28,7 @@ namespace {
 
 std::string stressPlotScript() {
   if (const char* env = std::getenv("CHUTESIM_STRESS_PLOT_SCRIPT")) return env;
-  return std::string(CHUTESIM_TOOLS_DIR) + "/plot_stress.py";
+  return dataPath("tools/plot_stress.py");
 }
 
 
