@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(chutesim VERSION 0.1.0 LANGUAGES CXX)
+project(chutesim VERSION 0.2.0 LANGUAGES C CXX)
 
 # Release by default: the physics is only meaningful to benchmark optimised.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -38,6 +38,25 @@ if(CHUTESIM_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The Python interpreter of the module and of the test scripts: the first python3 on PATH that has
+# numpy (a pyenv shim without it is passed over), unless Python_EXECUTABLE is given.
+function(chutesim_python_has_numpy result candidate)
+  execute_process(COMMAND ${candidate} -c "import numpy" RESULT_VARIABLE status OUTPUT_QUIET ERROR_QUIET)
+  if(NOT status EQUAL 0)
+    set(${result} FALSE PARENT_SCOPE)
+  endif()
+endfunction()
+if(NOT Python_EXECUTABLE)
+  find_program(CHUTESIM_PYTHON NAMES python3 VALIDATOR chutesim_python_has_numpy REQUIRED)
+  set(Python_EXECUTABLE ${CHUTESIM_PYTHON} CACHE FILEPATH "Python interpreter (module and tests)")
+endif()
+set(Python3_EXECUTABLE ${Python_EXECUTABLE} CACHE FILEPATH "Python interpreter (module and tests)")
+option(CHUTESIM_PYTHON_MODULE "Build the Python module (needs pybind11-dev and python3-dev)" ON)
+# Every library goes into the Python module (a shared object), and a flight-software team may link
+# chutesim::sdr into one of its own: position-independent code, without the cost of interposition.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
+
 find_package(PkgConfig REQUIRED)
 # Double-precision Bullet: flags and libs must come from the same module (engine-notes.md).
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
@@ -47,16 +66,21 @@ find_package(assimp REQUIRED)
 # JSON read back (campaign.json, stress.json, a run's summary.json) goes through a real parser.
 find_package(nlohmann_json 3 REQUIRED)
 
+include(GNUInstallDirs)
+# The one version (chutesim/version.h): --version, a campaign's identity, the C interface, the
+# CMake package and the Python module read it.
+set(CHUTESIM_GENERATED_INCLUDE_DIR ${CMAKE_BINARY_DIR}/generated)
+configure_file(cmake/version.h.in ${CHUTESIM_GENERATED_INCLUDE_DIR}/chutesim/version.h @ONLY)
 include(cmake/modules.cmake)
 
 # One library per module; PRIVATE links make the module graph of DESIGN.md a link-time check.
 chutesim_module(core    PUBLIC_DEPS Eigen3::Eigen nlohmann_json::nlohmann_json)
-# The program version is part of a campaign's identity (mc/campaign_manifest), so the core holds it.
-target_compile_definitions(chutesim_core PUBLIC CHUTESIM_VERSION="${PROJECT_VERSION}")
 chutesim_module(aero    PUBLIC_DEPS chutesim_core)
 chutesim_module(scene   PUBLIC_DEPS chutesim_core chutesim_aero PRIVATE_DEPS tinyxml2::tinyxml2 assimp::assimp)
 chutesim_module(physics PUBLIC_DEPS chutesim_core PRIVATE_DEPS PkgConfig::BULLET)
-chutesim_module(sdr     PUBLIC_DEPS chutesim_core)
+# The flight software stands alone (issue 16): the C++ standard library and nothing else, so a
+# flight-software team links chutesim::sdr without Eigen, Bullet or any other chutesim library.
+chutesim_module(sdr     INSTALLED)
 # The predictor's inner loop: no errno from the math library (sqrt inlines to one instruction, sin
 # and cos of one angle fuse). Results are unchanged: IEEE sqrt is exact, and errno is never read.
 target_compile_options(chutesim_sdr PRIVATE -fno-math-errno)
@@ -87,10 +111,27 @@ foreach(folder scenes assets tools)
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${CMAKE_BINARY_DIR}/share/chutesim/${folder} SYMBOLIC)
 endforeach()
 
-include(GNUInstallDirs)
 install(TARGETS chutesim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY scenes assets DESTINATION ${CMAKE_INSTALL_DATADIR}/chutesim)
 install(FILES tools/plot_campaign.py tools/plot_stress.py DESTINATION ${CMAKE_INSTALL_DATADIR}/chutesim/tools)
+# The flight software for other projects: find_package(chutesim CONFIG COMPONENTS sdr) gives
+# chutesim::sdr, its headers (include/chutesim) and the version (examples/sdr_embed).
+install(TARGETS chutesim_sdr EXPORT chutesim-sdr ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/chutesim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CHUTESIM_GENERATED_INCLUDE_DIR}/chutesim/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/chutesim)
+set(CHUTESIM_PACKAGE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/chutesim)
+install(EXPORT chutesim-sdr NAMESPACE chutesim:: FILE chutesim-sdr-targets.cmake DESTINATION ${CHUTESIM_PACKAGE_DIR})
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/chutesimConfig.cmake.in ${CMAKE_BINARY_DIR}/chutesimConfig.cmake
+                              INSTALL_DESTINATION ${CHUTESIM_PACKAGE_DIR})
+# Before 1.0 a minor release may change the interface: a request for 0.2 takes 0.2.x only.
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/chutesimConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/chutesimConfig.cmake ${CMAKE_BINARY_DIR}/chutesimConfigVersion.cmake
+        DESTINATION ${CHUTESIM_PACKAGE_DIR})
+
+if(CHUTESIM_PYTHON_MODULE)
+  add_subdirectory(python)
+endif()
 
 if(CHUTESIM_FUZZ)
   foreach(target scene_reader aero_table)

@@ -74,5 +74,33 @@ add_test(NAME install
                  ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_work
                  ${install_flavour})
 
+# The drogue release as a library (issue 16): examples/sdr_embed against the installed package.
+add_test(NAME sdr_embed
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_sdr_embed.py ${CMAKE_COMMAND}
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sdr_embed_work
+                 ${install_flavour})
+
+# The Python module (issue 16): its pytest suite against the build and against a moved install.
+if(CHUTESIM_PYTHON_MODULE)
+  set(asan_runtime none)
+  if(CHUTESIM_SANITIZE MATCHES address)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan_runtime
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+  endif()
+  add_test(NAME python
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_python.py ${CMAKE_COMMAND}
+                   ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/python_work
+                   ${CHUTESIM_PYTHON_INSTALL_DIR} ${asan_runtime})
+endif()
+
+# A real one-node Slurm cluster and GNU parallel (issue 16): `ctest -L cluster` runs it alone. The
+# Release suite's only: it exercises the scheduler and the shards, not instrumented code.
+if(NOT CHUTESIM_SANITIZE)
+  add_test(NAME cluster
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_cluster.py ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cluster_work)
+  set_tests_properties(cluster PROPERTIES LABELS cluster)
+endif()
+
 # The module graph on every #include (docs/architecture.md): header-only edges the link cannot see.
 add_test(NAME module_graph COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_module_graph.py ${PROJECT_SOURCE_DIR})

@@ -16,7 +16,9 @@ esac
 packages=(build-essential cmake pkg-config libbullet-dev libbullet-extras-dev libeigen3-dev
           libtinyxml2-dev libassimp-dev doctest-dev libpng-dev libosmesa6-dev ffmpeg python3
           librandom123-dev python3-matplotlib python3-scipy python3-numpy libfreetype-dev fonts-dejavu-core
-          nlohmann-json3-dev)
+          nlohmann-json3-dev
+          pybind11-dev python3-dev python3-pytest python3-pandas
+          slurm-wlm munge parallel)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/math_constants.h"
+#include "chutesim/math_constants.h"
 
 namespace chutesim {
 

@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "core/quoted_input.h"
-#include "sdr/strategy_names.h"
+#include "chutesim/sdr/strategy_names.h"
 
 namespace chutesim::cli {
 

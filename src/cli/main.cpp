@@ -10,6 +10,7 @@
 #include "cli/verbs.h"
 #include "core/folder_lock.h"
 #include "core/input_error.h"
+#include "chutesim/version.h"
 
 namespace {
 

@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 bool toolOutput(const fs::directory_entry& e) {
   static const char* const kFiles[] = {"timeseries.csv", "events.csv", "summary.json", "contacts.csv", "oracle.csv",
                                        "snapshots.csv", "campaign.json", "cases.csv", "failures.csv", "report.md",
-                                       "runs.csv", "grid.csv", "stress.json", "release_parameters.json"};
+                                       "runs.csv", "grid.csv", "stress.json", "release_parameters.json", "sdr_parameters.txt"};
   const std::string name = e.path().filename().string();
   std::error_code ec;
   if (e.is_directory(ec) && !e.is_symlink(ec)) {

@@ -18,7 +18,7 @@
 #include "mc/campaign_files.h"
 #include "mc/campaign_manifest.h"
 #include "mc/campaign_summary.h"
-#include "sdr/strategy_names.h"
+#include "chutesim/sdr/strategy_names.h"
 
 namespace chutesim::cli {
 

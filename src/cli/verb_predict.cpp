@@ -14,7 +14,7 @@
 #include "core/output_file.h"
 #include "core/quoted_input.h"
 #include "scene/scenario_reader.h"
-#include "sdr/predictor_strategy.h"
+#include "chutesim/sdr/predictor_strategy.h"
 #include "sim/flight_software.h"
 #include "sim/model.h"
 

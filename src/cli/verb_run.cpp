@@ -26,7 +26,7 @@ const VerbSpec kRunVerb{
     "run", "fly one case of a scene and write its time history, events and summary",
     "SCENE", Operands::kOne,
     optionGroups({
-        {{"out", "DIR", "output folder (default out/run): timeseries.csv, events.csv, summary.json"},
+        {{"out", "DIR", "output folder (default out/run): timeseries.csv, events.csv, summary.json, sdr_parameters.txt"},
          {"seed", "N", "seed of the case's random streams (turbulence), default 1; with --case, the campaign's seed"},
          {"case", "N", "fly case N of the campaign SCENE exactly as `chutesim mc` flies it: its dispersions drawn"}},
         runOverrideOptions(),
@@ -80,7 +80,7 @@ int verbRun(const Arguments& a) {
   const CaseResult result = flyRecorded(model, options, out.string(), &rows);
   if (snapshots) snapshots->close();
   printSummaryTable(result, model, std::cout);
-  std::cout << "  wrote " << (out / "timeseries.csv").string() << " (" << rows << " rows), events.csv, summary.json\n";
+  std::cout << "  wrote " << (out / "timeseries.csv").string() << " (" << rows << " rows), events.csv, summary.json, sdr_parameters.txt\n";
   if (result.outcome == Outcome::kNumericFault) {
     std::cerr << "chutesim run: " << result.diagnostic << "\n";
     return kExitNumericFault;

@@ -2,7 +2,7 @@
 
 #include <array>
 
-#include "core/math_constants.h"
+#include "chutesim/math_constants.h"
 
 namespace chutesim {
 namespace {

@@ -20,7 +20,7 @@
 #include "mc/campaign_manifest.h"
 #include "mc/dispersion.h"
 #include "mc/worker_pool.h"
-#include "sdr/strategy_names.h"
+#include "chutesim/sdr/strategy_names.h"
 #include "sim/model.h"
 #include "sim/oracle.h"
 #include "sim/simulation.h"

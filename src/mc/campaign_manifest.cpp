@@ -10,11 +10,12 @@
 #include "core/json_file.h"
 #include "core/json_string.h"
 #include "core/number_format.h"
+#include "chutesim/version.h"
 #include "core/output_file.h"
 #include "core/quoted_input.h"
 #include "core/sha256.h"
 #include "scene/scene_digest.h"
-#include "sdr/strategy_names.h"
+#include "chutesim/sdr/strategy_names.h"
 
 namespace chutesim::mc {
 namespace {

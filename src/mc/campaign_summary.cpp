@@ -15,7 +15,7 @@
 #include "core/number_format.h"
 #include "core/quoted_input.h"
 #include "mc/campaign_files.h"
-#include "sdr/strategy_names.h"
+#include "chutesim/sdr/strategy_names.h"
 
 namespace chutesim::mc {
 namespace {

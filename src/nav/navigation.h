@@ -7,7 +7,7 @@
 //  - constant position and velocity errors per case added to the truth first (the GPS-loss case).
 #include "aero/atmosphere.h"
 #include "core/vec.h"
-#include "sdr/nav_state.h"
+#include "chutesim/sdr/nav_state.h"
 
 namespace chutesim {
 

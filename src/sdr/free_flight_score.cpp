@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/math_constants.h"
+#include "chutesim/math_constants.h"
 #include "sdr/integration_steps.h"
 
 namespace chutesim::sdr {

@@ -2,7 +2,7 @@
 // REQ-ROB-5: the robust strategy's score of one candidate release, the smallest total angle of
 // attack (eq. 32) the free flight after it reaches (the drogues gone) over a horizon of about one
 // free-flight half period. Flight-software rules: no allocation, no exceptions, bounded loops.
-#include "sdr/simplified_dynamics.h"
+#include "chutesim/sdr/simplified_dynamics.h"
 
 namespace chutesim::sdr {
 

@@ -1,5 +1,5 @@
 // The most recent peak and trough of a sampled signal (paper III.A; src/sdr/README.md REQ-PT).
-#include "sdr/peak_tracker.h"
+#include "chutesim/sdr/peak_tracker.h"
 
 namespace chutesim::sdr {
 

@@ -1,6 +1,6 @@
 // REQ-PRED: the numeric predictor of paper section III.C. Flight-software rules: no allocation, no
 // exceptions, no I/O; the only loops are the two integrations, each bounded by max_steps.
-#include "sdr/predictor_strategy.h"
+#include "chutesim/sdr/predictor_strategy.h"
 
 #include <cmath>
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "core/math_constants.h"
+#include "chutesim/math_constants.h"
 #include "sdr/integration_steps.h"
 
 namespace chutesim::sdr {

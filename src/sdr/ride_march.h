@@ -5,7 +5,7 @@
 // the state at a time between two nodes by cubic Hermite interpolation of the nodes' states and
 // derivatives (the derivative at a node is the first stage of the step from it, so the dense
 // output costs no extra evaluation of the model). Flight-software rules: no allocation, bounded.
-#include "sdr/simplified_dynamics.h"
+#include "chutesim/sdr/simplified_dynamics.h"
 
 namespace chutesim::sdr {
 

@@ -1,7 +1,7 @@
 // REQ-ROB: the robust release strategy (robust_strategy.h). Flight-software rules: no allocation,
 // no exceptions, no I/O; every loop bounded by max_candidates and by the step counts of the window
 // and the horizon, which are computed and clamped before the loops.
-#include "sdr/robust_strategy.h"
+#include "chutesim/sdr/robust_strategy.h"
 
 #include <algorithm>
 #include <array>

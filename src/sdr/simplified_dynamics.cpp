@@ -1,13 +1,13 @@
 // The simplified rotational dynamics of paper section II.C (eq. 1, 5, 6, 7, with eq. 9 for the
 // freestream in body axes). Flight-software rules: no allocation, no exceptions, no I/O, and every
 // loop bounded (the only loop is the table search, at most log2(kMaxTablePoints) + 1 passes).
-#include "sdr/simplified_dynamics.h"
+#include "chutesim/sdr/simplified_dynamics.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "core/math_constants.h"
+#include "chutesim/math_constants.h"
 
 namespace chutesim::sdr {
 namespace {

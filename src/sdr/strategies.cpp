@@ -1,6 +1,6 @@
 // The time, baseline (paper III.A) and modified baseline (paper III.B) release strategies.
 // Requirement ids refer to src/sdr/README.md.
-#include "sdr/strategies.h"
+#include "chutesim/sdr/strategies.h"
 
 #include <cmath>
 

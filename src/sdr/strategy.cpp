@@ -1,10 +1,10 @@
 // Input screening and the window-close rule shared by every release strategy (src/sdr/README.md,
 // REQ-GEN-2 and REQ-GEN-3).
-#include "sdr/strategy.h"
+#include "chutesim/sdr/strategy.h"
 
 #include <cmath>
 
-#include "core/math_constants.h"
+#include "chutesim/math_constants.h"
 
 namespace chutesim::sdr {
 namespace {

@@ -8,7 +8,7 @@
 #include "aero/capsule_aero.h"
 #include "aero/wind_profile.h"
 #include "scene/scenario_spec.h"
-#include "sdr/energy_metric.h"
+#include "chutesim/sdr/energy_metric.h"
 #include "sim/derived_quantities.h"
 
 namespace chutesim {

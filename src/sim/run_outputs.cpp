@@ -12,6 +12,7 @@
 #include "core/output_file.h"
 #include "sim/csv_timeseries_writer.h"
 #include "core/csv_field.h"
+#include "sim/flight_software_file.h"
 
 namespace chutesim {
 namespace {
@@ -219,16 +220,22 @@ void printSummaryTable(const CaseResult& r, const Model& m, std::ostream& out) {
   out << line;
 }
 
+CaseResult flyInto(const Model& model, RunOptions options, TimeseriesSink& sink) {
+  options.sink = &sink;
+  CaseResult result = Simulation(model, options).run();
+  if (model.scene.release.strategy == "oracle") result.strategy = "oracle";
+  return result;
+}
+
 CaseResult flyRecorded(const Model& model, RunOptions options, const std::string& dir, long* rows) {
   std::filesystem::create_directories(dir);
   CsvTimeseriesWriter series((std::filesystem::path(dir) / "timeseries.csv").string());
-  options.sink = &series;
-  CaseResult result = Simulation(model, options).run();
+  CaseResult result = flyInto(model, options, series);
   series.close();
-  if (model.scene.release.strategy == "oracle") result.strategy = "oracle";
   writeEventsCsv(result, (std::filesystem::path(dir) / "events.csv").string());
   writeSummaryJson(result, model, (std::filesystem::path(dir) / "summary.json").string());
   if (model.capsule_contact) writeContactsCsv(result, (std::filesystem::path(dir) / "contacts.csv").string());
+  writeFlightSoftwareFile(model, model.scene.release.strategy, (std::filesystem::path(dir) / "sdr_parameters.txt").string());
   if (rows) *rows = static_cast<long>(series.rows());
   return result;
 }

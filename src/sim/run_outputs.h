@@ -25,8 +25,12 @@ void writeContactsCsv(const CaseResult& result, const std::string& path);
 void writeOracleCsv(const OracleResult& oracle, const std::string& path);
 void printSummaryTable(const CaseResult& result, const Model& model, std::ostream& out);
 
-// Flies one case with its time history recorded, and leaves timeseries.csv, events.csv and
-// summary.json in `dir` (created). `rows` (optional) gets the number of time-history rows.
+// Flies one case with its rows into `sink` (the oracle's best release flown again when
+// options.release_offset_s says where it is; its result then names the oracle).
+CaseResult flyInto(const Model& model, RunOptions options, TimeseriesSink& sink);
+
+// Flies one case with its time history recorded, and leaves timeseries.csv, events.csv,
+// summary.json and sdr_parameters.txt (sim/flight_software_file.h) in `dir` (created). `rows` (optional) gets the number of time-history rows.
 CaseResult flyRecorded(const Model& model, RunOptions options, const std::string& dir, long* rows = nullptr);
 
 }  // namespace chutesim

@@ -13,8 +13,8 @@
 #include "core/deep_ptr.h"
 
 #include "nav/navigation.h"
-#include "sdr/decision.h"
-#include "sdr/strategy.h"
+#include "chutesim/sdr/decision.h"
+#include "chutesim/sdr/strategy.h"
 #include "sim/capsule_sample.h"
 #include "sim/case_result.h"
 #include "sim/contact_recorder.h"

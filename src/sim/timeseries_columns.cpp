@@ -4,7 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "core/math_constants.h"
+#include "chutesim/math_constants.h"
 #include "physics/physics_world.h"
 
 namespace chutesim {
@@ -38,6 +38,17 @@ constexpr std::array kCapsuleColumns = {
     TimeseriesColumn{"nav_alpha", "deg", [](const RowInputs& in) { return known(in.nav_known, in.nav.alpha_rad * kRadToDeg); }},
     TimeseriesColumn{"nav_beta", "deg", [](const RowInputs& in) { return known(in.nav_known, in.nav.beta_rad * kRadToDeg); }},
     TimeseriesColumn{"nav_qbar", "Pa", [](const RowInputs& in) { return known(in.nav_known, in.nav.qbar_Pa); }},
+    // The rest of the frame the strategy was given, so that a recorded run can be replayed into
+    // the flight software frame by frame (examples/sdr_embed): its time, and the window's status.
+    TimeseriesColumn{"nav_t", "s", [](const RowInputs& in) { return known(in.nav_known, in.nav.t_s); }},
+    TimeseriesColumn{"nav_alt", "m", [](const RowInputs& in) { return known(in.nav_known, in.nav.altitude_m); }},
+    TimeseriesColumn{"nav_p", "dps", [](const RowInputs& in) { return known(in.nav_known, in.nav.p_radps * kRadToDeg); }},
+    TimeseriesColumn{"nav_q", "dps", [](const RowInputs& in) { return known(in.nav_known, in.nav.q_radps * kRadToDeg); }},
+    TimeseriesColumn{"nav_r", "dps", [](const RowInputs& in) { return known(in.nav_known, in.nav.r_radps * kRadToDeg); }},
+    TimeseriesColumn{"nav_speed", "mps", [](const RowInputs& in) { return known(in.nav_known, in.nav.vinf_mps); }},
+    TimeseriesColumn{"nav_window_open", "", [](const RowInputs& in) { return known(in.nav_known, in.nav.window.open ? 1.0 : 0.0); }},
+    TimeseriesColumn{"nav_window_elapsed", "s", [](const RowInputs& in) { return known(in.nav_known, in.nav.window.time_since_open_s); }},
+    TimeseriesColumn{"nav_window_left", "s", [](const RowInputs& in) { return known(in.nav_known, in.nav.window.time_to_close_s); }},
     TimeseriesColumn{"sdr_rss", "pct", [](const RowInputs& in) { return known(in.telemetry.rss_pct_known, in.telemetry.rss_pct); }},
     TimeseriesColumn{"sdr_pitch", "pct", [](const RowInputs& in) { return known(in.telemetry.pitch_pct_known, in.telemetry.pitch_pct); }},
     TimeseriesColumn{"sdr_t_go", "s", [](const RowInputs& in) { return known(in.telemetry.prediction_known || in.telemetry.t_go_known, in.telemetry.t_go_s); }},

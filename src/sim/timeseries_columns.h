@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "sdr/decision.h"
-#include "sdr/nav_state.h"
+#include "chutesim/sdr/decision.h"
+#include "chutesim/sdr/nav_state.h"
 #include "sim/canopy.h"
 #include "sim/capsule_sample.h"
 

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "core/math_constants.h"
+#include "chutesim/math_constants.h"
 
 using namespace chutesim;
 

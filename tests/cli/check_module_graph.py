@@ -5,6 +5,11 @@ PUBLIC_DEPS ... PRIVATE_DEPS ...), and render's and the CLI's link lines), direc
 them. The link step already refuses a missing symbol; this also catches a header-only edge (an
 inline function, a struct) that no link would see.
 
+The public headers of include/chutesim/ are their module's: "chutesim/sdr/x.h" is sdr's, and
+include/chutesim/sdr/ is checked as part of sdr, and the C interface chutesim/sdr.h is sdr's.
+include/chutesim/math_constants.h and the generated chutesim/version.h depend on nothing and belong
+to no module: every module may include them.
+
   python3 tests/cli/check_module_graph.py SOURCE_DIR
 """
 import os
@@ -36,6 +41,7 @@ def reachable(module):
 failures = []
 checked = 0
 folders = [(os.path.join(source, "src", m), m) for m in deps if m not in ("render",)] + [(os.path.join(source, "render"), "render")]
+folders += [(os.path.join(source, "include", "chutesim", m), m) for m in deps if m not in ("render", "cli")]
 for folder, module in folders:
     if not os.path.isdir(folder):
         continue
@@ -45,7 +51,14 @@ for folder, module in folders:
             continue
         path = os.path.join(folder, name)
         for n, line in enumerate(open(path, encoding="utf-8"), 1):
-            inc = re.match(r'\s*#\s*include\s+"([a-z_]+)/', line)
+            if re.match(r'\s*#\s*include\s+"chutesim/(math_constants|version)\.h"', line):
+                checked += 1
+                continue
+            if folder.startswith(os.path.join(source, "include")) and re.match(r'\s*#\s*include\s+"(?!chutesim/)', line):
+                # An installed header can reach only installed headers.
+                failures.append(f"{os.path.relpath(path, source)}:{n}: a public header includes a private one: {line.strip()}")
+            # "chutesim/sdr.h", the C interface, is sdr's; "chutesim/sdr/x.h" and "sdr/x.h" too.
+            inc = re.match(r'\s*#\s*include\s+"(?:chutesim/)?([a-z_]+)(?:/|\.h")', line)
             if not inc:
                 continue
             checked += 1

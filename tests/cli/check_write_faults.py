@@ -209,7 +209,7 @@ second.wait()
 # --- outputs never replace other outputs silently: a folder holding outputs is refused, naming
 # them; --force clears the tool's files (stale reports, plots, case folders too) and keeps the rest.
 r = run(["run", nominal, "--out", ok_dir])
-check(r.returncode == 2 and f"chutesim run: {ok_dir} already holds outputs (events.csv, summary.json, timeseries.csv)" in r.stderr,
+check(r.returncode == 2 and f"chutesim run: {ok_dir} already holds outputs (events.csv, sdr_parameters.txt, summary.json, timeseries.csv)" in r.stderr,
       f"run into a run's folder is refused: {r.stderr.strip()[:160]}")
 done_mc = reference_dir
 for stale in ("plots", "case_3"):

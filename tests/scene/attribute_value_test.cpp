@@ -9,7 +9,7 @@
 
 #include "scene/grammar.h"
 #include "scene/grammar_check.h"
-#include "sdr/strategy_names.h"
+#include "chutesim/sdr/strategy_names.h"
 
 using namespace chutesim;
 

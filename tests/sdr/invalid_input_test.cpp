@@ -6,7 +6,7 @@
 
 #include <limits>
 
-#include "sdr/strategies.h"
+#include "chutesim/sdr/strategies.h"
 #include "strategy_test_support.h"
 
 using namespace chutesim::sdr;

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "sdr/strategies.h"
+#include "chutesim/sdr/strategies.h"
 #include "strategy_test_support.h"
 
 using namespace chutesim::sdr;

@@ -9,7 +9,7 @@
 #include <limits>
 #include <string>
 
-#include "sdr/strategy.h"
+#include "chutesim/sdr/strategy.h"
 #include "strategy_test_support.h"
 
 using namespace chutesim::sdr;

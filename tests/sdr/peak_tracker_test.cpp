@@ -1,5 +1,5 @@
 // REQ-PT: the peak and trough tracker of paper III.A (src/sdr/peak_tracker.h).
-#include "sdr/peak_tracker.h"
+#include "chutesim/sdr/peak_tracker.h"
 
 #include <doctest/doctest.h>
 

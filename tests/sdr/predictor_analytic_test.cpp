@@ -8,7 +8,7 @@
 #include <cmath>
 #include <vector>
 
-#include "sdr/predictor_strategy.h"
+#include "chutesim/sdr/predictor_strategy.h"
 
 using namespace chutesim::sdr;
 

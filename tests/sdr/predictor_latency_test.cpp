@@ -8,7 +8,7 @@
 #include <initializer_list>
 #include <vector>
 
-#include "sdr/predictor_strategy.h"
+#include "chutesim/sdr/predictor_strategy.h"
 #include "predictor_test_support.h"
 
 using namespace chutesim::sdr;

@@ -9,7 +9,7 @@
 #include <memory>
 
 #include "counting_allocator.h"
-#include "sdr/predictor_strategy.h"
+#include "chutesim/sdr/predictor_strategy.h"
 #include "predictor_test_support.h"
 
 using namespace chutesim::sdr;

@@ -1,11 +1,11 @@
 #pragma once
 // Shared conditions of the predictor tests: the steady descent under one drogue of vehicle.md and a
 // vehicle whose static tables are linear across the motion (paper II.A slopes and trims).
-#include "sdr/predictor_strategy.h"
+#include "chutesim/sdr/predictor_strategy.h"
+#include "strategy_test_support.h"  // kPi
 
 namespace chutesim::sdr::test {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 constexpr double kQbar = 2200.0;  // Pa, one-drogue descent at 8000 ft
 constexpr double kVinf = 68.0;    // m/s

@@ -11,7 +11,8 @@
 #include "counting_allocator.h"
 #include "strict_test.h"
 #include "predictor_test_support.h"
-#include "sdr/robust_strategy.h"
+#include "chutesim/sdr/robust_strategy.h"
+#include "sdr/free_flight_score.h"
 
 using namespace chutesim::sdr;
 using namespace chutesim::sdr::test;

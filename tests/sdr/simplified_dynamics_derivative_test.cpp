@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "sdr/simplified_dynamics.h"
+#include "chutesim/sdr/simplified_dynamics.h"
 #include "predictor_test_support.h"
 
 using namespace chutesim::sdr;

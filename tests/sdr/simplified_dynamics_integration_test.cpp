@@ -10,7 +10,7 @@
 #include <array>
 #include <cmath>
 
-#include "sdr/simplified_dynamics.h"
+#include "chutesim/sdr/simplified_dynamics.h"
 
 using namespace chutesim::sdr;
 

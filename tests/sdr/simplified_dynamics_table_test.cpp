@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "counting_allocator.h"
-#include "sdr/simplified_dynamics.h"
+#include "chutesim/sdr/simplified_dynamics.h"
 
 using namespace chutesim::sdr;
 

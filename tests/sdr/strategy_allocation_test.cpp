@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "counting_allocator.h"
-#include "sdr/strategies.h"
+#include "chutesim/sdr/strategies.h"
 #include "strategy_test_support.h"
 
 using namespace chutesim::sdr;

@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "sdr/strategies.h"
+#include "chutesim/sdr/strategies.h"
 #include "strategy_test_support.h"
 
 using namespace chutesim::sdr;

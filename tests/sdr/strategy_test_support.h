@@ -2,7 +2,7 @@
 // Shared helpers for the strategy tests: a valid navigated state and a frame clock at 40 Hz.
 #include <cmath>
 
-#include "sdr/nav_state.h"
+#include "chutesim/sdr/nav_state.h"
 
 namespace chutesim::sdr::test {
 

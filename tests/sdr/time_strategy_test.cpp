@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "sdr/strategies.h"
+#include "chutesim/sdr/strategies.h"
 #include "strategy_test_support.h"
 
 using namespace chutesim::sdr;

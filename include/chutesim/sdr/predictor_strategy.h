@@ -3,9 +3,9 @@
 // forward by the release latency (the physical release state of a release now, t_go = 0), then march
 // to the end of the window computing the energy metric (eq. 31, sign of eq. 30) at every step; the
 // time of the minimum is the time to go. Release when the time to go is zero.
-#include "sdr/energy_metric.h"
-#include "sdr/simplified_dynamics.h"
-#include "sdr/strategy.h"
+#include "chutesim/sdr/energy_metric.h"
+#include "chutesim/sdr/simplified_dynamics.h"
+#include "chutesim/sdr/strategy.h"
 
 namespace chutesim::sdr {
 

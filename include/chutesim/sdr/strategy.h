@@ -8,8 +8,8 @@
 // release is honoured only while the window is open.
 #include <memory>
 
-#include "sdr/decision.h"
-#include "sdr/nav_state.h"
+#include "chutesim/sdr/decision.h"
+#include "chutesim/sdr/nav_state.h"
 
 namespace chutesim::sdr {
 

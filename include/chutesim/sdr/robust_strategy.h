@@ -9,9 +9,8 @@
 // Both phases fly the flight software's nominal Cmq(alpha_total) table (the dynamic damping the
 // predictor's model leaves out). The best candidate is always one that can still be commanded, so
 // the release never slides out of the window.
-#include "sdr/free_flight_score.h"
-#include "sdr/simplified_dynamics.h"
-#include "sdr/strategy.h"
+#include "chutesim/sdr/simplified_dynamics.h"
+#include "chutesim/sdr/strategy.h"
 
 namespace chutesim::sdr {
 

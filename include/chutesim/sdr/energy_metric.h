@@ -5,7 +5,7 @@
 // Flight-software rules apply: no allocation, no exceptions, no I/O.
 #include <cmath>
 
-#include "core/math_constants.h"
+#include "chutesim/math_constants.h"
 
 namespace chutesim::sdr {
 

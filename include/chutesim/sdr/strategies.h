@@ -1,7 +1,7 @@
 #pragma once
 // The release strategies of the paper (section III) plus the no-SDR time trigger.
-#include "sdr/peak_tracker.h"
-#include "sdr/strategy.h"
+#include "chutesim/sdr/peak_tracker.h"
+#include "chutesim/sdr/strategy.h"
 
 namespace chutesim::sdr {
 
