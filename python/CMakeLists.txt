@@ -10,10 +10,11 @@ pybind11_add_module(chutesim_python chutesim_python.cpp)
 set_target_properties(chutesim_python PROPERTIES OUTPUT_NAME _chutesim LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_include_directories(chutesim_python PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(chutesim_python PRIVATE chutesim_mc chutesim_sim chutesim_scene chutesim_aero chutesim_sdr chutesim_core)
-# The package's Python files beside the native part (copied at build time, so an edit is picked up).
-add_custom_command(TARGET chutesim_python POST_BUILD
-                   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/chutesim/__init__.py
-                           ${package_dir}/__init__.py)
+# The package's Python files beside the native part, copied again whenever one is edited.
+add_custom_command(OUTPUT ${package_dir}/__init__.py
+                   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/chutesim/__init__.py ${package_dir}/__init__.py
+                   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/chutesim/__init__.py)
+add_custom_target(chutesim_python_package ALL DEPENDS ${package_dir}/__init__.py)
 
 set(CHUTESIM_PYTHON_INSTALL_DIR
     ${CMAKE_INSTALL_LIBDIR}/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages

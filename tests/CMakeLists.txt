@@ -84,8 +84,13 @@ add_test(NAME sdr_embed
 if(CHUTESIM_PYTHON_MODULE)
   set(asan_runtime none)
   if(CHUTESIM_SANITIZE MATCHES address)
-    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan_runtime
+    # ASan first, then the C++ runtime: the interpreter links no libstdc++, and ASan's throw
+    # interceptor must find it loaded when ASan starts.
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan_so
                     OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so OUTPUT_VARIABLE cxx_so
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set(asan_runtime ${asan_so}:${cxx_so})
   endif()
   add_test(NAME python
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_python.py ${CMAKE_COMMAND}

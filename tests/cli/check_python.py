@@ -5,9 +5,9 @@ prefix alone). Each suite compares chutesim.run with `chutesim run` bit for bit,
 runs into chutesim.Strategy, and reads a campaign.
 
 Usage: check_python.py CMAKE BUILD_DIR SOURCE_DIR WORK_DIR SITE_DIR ASAN_RUNTIME|none
-SITE_DIR is where the install puts the package, relative to the prefix. ASAN_RUNTIME is preloaded
-in a sanitizer build (the interpreter itself is not instrumented); leaks are not checked there,
-as the interpreter keeps its objects at exit.
+SITE_DIR is where the install puts the package, relative to the prefix. ASAN_RUNTIME (libasan.so
+and libstdc++.so, colon-separated) is preloaded in a sanitizer build, as the interpreter itself is
+not instrumented; leaks are not checked there, as the interpreter keeps its objects at exit.
 Every program is started with an argument vector (never a shell string).
 """
 import os

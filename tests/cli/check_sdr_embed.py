@@ -39,6 +39,14 @@ for needed in ("include/chutesim/sdr.h", "include/chutesim/sdr/strategy_factory.
                "lib/cmake/chutesim/chutesimConfig.cmake"):
     check(os.path.isfile(os.path.join(prefix, needed)), "installed: " + needed)
 
+# One version: the package's is the program's.
+r = run(os.path.join(build, "chutesim"), "--version")
+program_version = r.stdout.split()[1] if r.returncode == 0 and len(r.stdout.split()) > 1 else "?"
+package = open(os.path.join(prefix, "lib", "cmake", "chutesim", "chutesimConfigVersion.cmake")).read()
+check(f'set(PACKAGE_VERSION "{program_version}")' in package, f"the CMake package's version is chutesim --version's ({program_version})")
+header = open(os.path.join(prefix, "include", "chutesim", "version.h")).read()
+check(f'#define CHUTESIM_VERSION "{program_version}"' in header, "chutesim/version.h says the same version")
+
 # The example, configured against the install only. C is compiled as C99 with every warning an error.
 embed = os.path.join(work, "embed")
 warnings = "-Wall -Wextra -pedantic -Werror"
