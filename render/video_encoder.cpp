@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "render/video_format.h"
+
 extern char** environ;
 
 namespace chutesim::render {
@@ -33,15 +35,17 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, int f
   if (fps <= 0 || fps > 240) throw std::invalid_argument("video frame rate must be 1 to 240, got " + std::to_string(fps));
   // A broken pipe (ffmpeg gone) must be an error from write(), not a signal that ends the program.
   ::signal(SIGPIPE, SIG_IGN);
+  const VideoFormat* format = videoFormatFor(path);
+  if (format == nullptr) {
+    throw std::invalid_argument("a video is " + videoExtensions() + " (the extension picks the container): " + path);
+  }
   const std::string output = "file:" + std::filesystem::absolute(path).string();
-  const std::vector<std::string> args = {
+  std::vector<std::string> args = {
       "ffmpeg", "-nostdin", "-hide_banner", "-loglevel", "error", "-y",
       "-f", "rawvideo", "-pix_fmt", "rgba", "-s", std::to_string(width) + "x" + std::to_string(height),
-      "-r", std::to_string(fps), "-i", "pipe:0",
-      // ultrafast: x264 runs beside the renderer on the same 2 cores, and at veryfast it took 18 % of
-      // them (perf), leaving the render below real time; ultrafast at crf 20 is 2.4 MB per 10 s of 720p.
-      "-c:v", "libx264", "-preset", "ultrafast", "-crf", "20", "-pix_fmt", "yuv420p", "-movflags", "+faststart",
-      output};
+      "-r", std::to_string(fps), "-i", "pipe:0"};
+  args.insert(args.end(), format->codec.begin(), format->codec.end());
+  args.insert(args.end(), {"-f", format->muxer, output});
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);

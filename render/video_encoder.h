@@ -1,5 +1,5 @@
 #pragma once
-// H.264 MP4 video through ffmpeg: raw RGBA frames are written to its standard input. ffmpeg is
+// Video through ffmpeg, in the container of the output's extension (video_format.h): raw RGBA frames are written to its standard input. ffmpeg is
 // started from an argument vector (posix_spawn), never through a shell, and the output is named to
 // it as "file:<absolute path>", so no file name (spaces, quotes, ';', a leading '-', a colon) can
 // run a command or be read as an option or another protocol.

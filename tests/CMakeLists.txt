@@ -107,5 +107,10 @@ if(NOT CHUTESIM_SANITIZE)
   set_tests_properties(cluster PROPERTIES LABELS cluster)
 endif()
 
+# The first hour of a new user (issue 17): help and up-front checks of the command line.
+add_test(NAME first_hour
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_first_hour.py $<TARGET_FILE:chutesim>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/first_hour_work)
+
 # The module graph on every #include (docs/architecture.md): header-only edges the link cannot see.
 add_test(NAME module_graph COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_module_graph.py ${PROJECT_SOURCE_DIR})

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <iostream>
 
+#include "cli/suggestion.h"
 #include "core/quoted_input.h"
 #include "chutesim/sdr/strategy_names.h"
 
@@ -25,7 +26,12 @@ Arguments::Arguments(const std::vector<std::string>& args, const std::vector<Opt
     for (const OptionDecl& d : decls) {
       if (d.name == name) decl = &d;
     }
-    if (!decl) throw UsageError{"unknown option --" + name};
+    if (!decl) {
+      std::vector<std::string> names;
+      for (const OptionDecl& d : decls) names.push_back(d.name);
+      const std::string near = nearestName(name, names);
+      throw UsageError{"unknown option --" + boundedInput(name) + (near.empty() ? "" : " (did you mean --" + near + "?)")};
+    }
     if (!decl->takesValue()) {
       if (inline_value) throw UsageError{"option --" + name + " takes no value"};
       m_options[name] = "";

@@ -7,9 +7,11 @@
 
 #include "cli/arguments.h"
 #include "cli/data_folder.h"
+#include "cli/suggestion.h"
 #include "cli/verbs.h"
 #include "core/folder_lock.h"
 #include "core/input_error.h"
+#include "core/quoted_input.h"
 #include "chutesim/version.h"
 
 namespace {
@@ -61,7 +63,14 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  std::cerr << "chutesim: unknown verb '" << verb << "'\n";
+  std::vector<std::string> verbs;
+  for (const Verb& v : verbTable()) verbs.push_back(v.spec->name);
+  const std::string near = chutesim::cli::nearestName(verb, verbs);
+  if (!near.empty()) {
+    std::cerr << "chutesim: unknown verb " << chutesim::quotedInput(verb) << " (did you mean '" << near << "'?)\n";
+    return chutesim::kExitInputError;
+  }
+  std::cerr << "chutesim: unknown verb " << chutesim::quotedInput(verb) << "\n";
   usage(std::cerr);
   return chutesim::kExitInputError;
 }

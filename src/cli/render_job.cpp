@@ -12,6 +12,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "cli/arguments.h"
 #include "cli/data_folder.h"
 #include "core/csv_reader.h"
 #include "core/json_file.h"
@@ -105,6 +106,10 @@ VideoReport renderVideo(const std::vector<RecordedRun>& runs, const VideoJob& jo
     from = std::min(from, r.label.window_open_time_s >= 0 ? r.label.window_open_time_s - 4.0 : r.snapshots.front().t_s);
     to = std::max(to, r.label.release_time_s >= 0 ? r.label.release_time_s + 12.0 : r.snapshots.back().t_s);
   }
+  // A range the runs never reach is refused before a frame is drawn (not a one-frame video).
+  const std::string span = " (the run is recorded from " + formatNumber(first) + " to " + formatNumber(last) + " s)";
+  if (job.start_s >= 0 && job.start_s > last) throw UsageError{"--start " + formatNumber(job.start_s) + " s is after the run" + span};
+  if (job.end_s >= 0 && job.end_s < first) throw UsageError{"--end " + formatNumber(job.end_s) + " s is before the run" + span};
   report.start_s = std::clamp(job.start_s >= 0 ? job.start_s : from, first, last);
   report.end_s = std::clamp(job.end_s >= 0 ? job.end_s : to, report.start_s, last);
   const long frames = static_cast<long>(std::floor((report.end_s - report.start_s) * job.fps + 1e-9)) + 1;

@@ -13,6 +13,7 @@
 #include "cli/progress_bar.h"
 #include "cli/verbs.h"
 #include "core/folder_lock.h"
+#include "core/log.h"
 #include "core/output_file.h"
 #include "mc/campaign.h"
 #include "mc/campaign_files.h"
@@ -86,8 +87,14 @@ int verbMc(const Arguments& a) {
   if (const auto s = a.value("shard")) shard(*s, &o.shard_index, &o.shard_count);
   o.resume = a.has("resume");
   o.seed = a.unsignedValue("seed", 1);
+  // Every option is read before the first case flies (an error after the campaign wastes it).
+  const long worst = static_cast<long>(a.boundedValue("render-worst", 0, 0, 1000));
   const ScenarioSpec scene = readScenario(a.positional()[0]);
   if (o.resume && a.has("force")) throw UsageError{"--resume continues a folder, --force clears it: not both"};
+  if (scene.dispersions.empty()) {
+    logWarning(a.positional()[0] + " has no <dispersion>: every case flies the same nominal scene (only the "
+               "turbulence's random streams differ between cases)");
+  }
   const FolderLock lock(o.out_dir, "chutesim mc");
   claimOutputFolder(o.out_dir, "chutesim mc", {o.resume, a.has("force")});
 
@@ -105,7 +112,6 @@ int verbMc(const Arguments& a) {
 
   // The worst rows (lowest min total AoA, the oracle aside), each flown again as the campaign flew it
   // and rendered with the chase camera.
-  const long worst = static_cast<long>(a.boundedValue("render-worst", 0, 0, 1000));
   if (worst > 0) {
     std::vector<mc::CaseMin> rows;
     for (const mc::CaseMin& m : mc::completedMins((out / "cases.csv").string())) {

@@ -2,6 +2,9 @@
 //                 [--frames DIR] [--camera chase|side|wide] [--start S] [--end S]
 // chutesim render --compare SCENE --case N --strategies A,B --out FILE.mp4 ...
 // chutesim render --from RUN_DIR --out FILE.mp4 ...
+#include <unistd.h>
+
+#include <filesystem>
 #include <iostream>
 
 #include "cli/arguments.h"
@@ -10,8 +13,10 @@
 #include "cli/run_overrides.h"
 #include "cli/verbs.h"
 #include "core/number_format.h"
+#include "core/quoted_input.h"
 #include "mc/campaign.h"
 #include "mc/dispersion.h"
+#include "render/video_format.h"
 #include "scene/scenario_reader.h"
 
 namespace chutesim::cli {
@@ -35,6 +40,22 @@ double seconds(const Arguments& a, const std::string& name) {
   }
 }
 
+// The video's path, checked before anything is flown: a container its extension names, in a
+// folder that exists and can be written.
+void checkVideoPath(const std::string& out) {
+  if (render::videoFormatFor(out) == nullptr) {
+    throw UsageError{"--out: a video is " + render::videoExtensions() + " (the extension picks the container), got " +
+                     quotedInput(out, kQuotedPathChars)};
+  }
+  const std::filesystem::path folder = std::filesystem::path(out).parent_path();
+  const std::string shown = quotedInput(folder.string(), kQuotedPathChars);
+  std::error_code ec;
+  if (!folder.empty() && !std::filesystem::is_directory(folder, ec)) throw UsageError{"--out: no folder " + shown};
+  if (::access(folder.empty() ? "." : folder.c_str(), W_OK) != 0) {
+    throw UsageError{"--out: the folder " + (folder.empty() ? std::string("'.'") : shown) + " cannot be written"};
+  }
+}
+
 std::vector<std::string> twoStrategies(const std::string& text) {
   const std::vector<std::string> two = commaList(text);
   if (two.size() != 2) throw UsageError{"--strategies wants two strategies A,B, got '" + text + "'"};
@@ -50,7 +71,7 @@ const VerbSpec kRenderVerb{
     "render", "render a case (or two strategies side by side) to an MP4 video, offscreen",
     "SCENE", Operands::kOptionalOne,
     optionGroups({
-        {{"out", "FILE.mp4", "the video, H.264 MP4 (required unless --frames)"},
+        {{"out", "FILE.mp4", "the video (required unless --frames): .mp4, .mkv or .mov hold H.264, .webm VP9"},
          {"case", "N", "fly case N of the campaign SCENE (its dispersions drawn as `chutesim mc` draws them)"},
          {"seed", "S", "seed of the case (default 1); with --case, the campaign's seed"}},
         runOverrideOptions(),
@@ -80,6 +101,7 @@ int verbRender(const Arguments& a) {
   job.out = a.value("out").value_or("");
   job.frames_dir = a.value("frames").value_or("");
   if (job.out.empty() && job.frames_dir.empty()) throw UsageError{"needs --out FILE.mp4 (or --frames DIR)"};
+  if (!job.out.empty()) checkVideoPath(job.out);
   if (!job.frames_dir.empty()) claimOutputFolder(job.frames_dir, "chutesim render", {false, a.has("force")});
   job.width = dimension(a, "width", 1280, 16, 7680);
   job.height = dimension(a, "height", 720, 16, 4320);
@@ -92,6 +114,9 @@ int verbRender(const Arguments& a) {
   }
   job.start_s = seconds(a, "start");
   job.end_s = seconds(a, "end");
+  if (job.start_s >= 0 && job.end_s >= 0 && !(job.end_s > job.start_s)) {
+    throw UsageError{"--end " + formatNumber(job.end_s) + " s must come after --start " + formatNumber(job.start_s) + " s"};
+  }
   job.font_path = defaultFontPath();
   job.mesh_path = meshPathFor(ScenarioSpec{});
 

@@ -1,0 +1,84 @@
+#!/usr/bin/env python3
+"""The first hour of a new user (issue 17), run by ctest: the command line helps and refuses bad
+options before it works. A mistyped verb or option gets "did you mean"; mc without --cases, with a
+bad --render-worst, or on a scene with no dispersions says so up front; render checks its output
+path, its container and its time range before anything is flown or drawn (exit 2, one line, no
+file), and writes the container its extension names (.mkv, .webm, .mov besides .mp4).
+
+Usage: check_first_hour.py CHUTESIM_BINARY SOURCE_DIR WORK_DIR
+Every program is started with an argument vector (never a shell string).
+"""
+import os
+import shutil
+import subprocess
+import sys
+
+from harness import Checks
+
+chutesim, source, work = (os.path.abspath(p) for p in sys.argv[1:4])
+check = Checks(work)
+nominal = os.path.join(source, "scenes", "nominal.xml")
+campaign = os.path.join(source, "scenes", "campaigns", "drogue_failure.xml")
+
+
+def run(*args):
+    return subprocess.run([chutesim, *args], capture_output=True, text=True, timeout=600, cwd=work)
+
+
+def refused(r, *needles):
+    """Exit 2 with one line on stderr holding every needle."""
+    lines = r.stderr.strip().splitlines()
+    return r.returncode == 2 and len(lines) == 1 and all(n in lines[0] for n in needles)
+
+
+# Did you mean.
+r = run("rn", nominal)
+check(refused(r, "unknown verb 'rn'", "did you mean 'run'"), "a mistyped verb: " + r.stderr.strip())
+r = run("xyzzy")
+check(r.returncode == 2 and "unknown verb 'xyzzy'" in r.stderr and "verbs:" in r.stderr,
+      "a verb near none lists the verbs")
+r = run("run", nominal, "--stratgy", "baseline")
+check(refused(r, "unknown option --stratgy", "did you mean --strategy?"), "a mistyped option: " + r.stderr.strip())
+r = run("mc", campaign, "--case", "3")
+check(refused(r, "unknown option --case", "did you mean --cases?"), "mc --case: " + r.stderr.strip())
+r = run("mc", campaign, "--thr", "2", "--cases", "1")
+check(refused(r, "did you mean --threads?"), "the start of one option: " + r.stderr.strip())
+
+# mc: --cases, --render-worst and dispersions, before any case flies.
+r = run("mc", campaign)
+check(refused(r, "needs --cases N"), "mc without --cases: " + r.stderr.strip())
+out = os.path.join(work, "worst")
+r = run("mc", campaign, "--cases", "2", "--render-worst", "abc", "--out", out)
+check(refused(r, "--render-worst", "'abc'") and not os.path.exists(out),
+      "mc --render-worst abc refused before the campaign (no folder made): " + r.stderr.strip())
+r = run("mc", nominal, "--cases", "1", "--strategies", "time", "--threads", "1", "--out", os.path.join(work, "same"))
+check(r.returncode == 0 and "has no <dispersion>: every case flies the same" in r.stderr,
+      "mc on a scene without dispersions warns: " + r.stderr.strip()[-200:])
+
+# render: the output and the range checked before flying.
+for args, needles, what in (
+        (["--out", "/missing/dir/x.mp4"], ["--out: no folder '/missing/dir'"], "a missing folder"),
+        (["--out", os.path.join(work, "x.avi")], ["--out: a video is .mp4, .mkv, .mov or .webm"], "an unknown container"),
+        (["--out", os.path.join(work, "x.mp4"), "--start", "10", "--end", "5"], ["--end 5 s must come after --start 10 s"],
+         "an end before the start")):
+    r = run("render", nominal, *args)
+    check(refused(r, *needles) and "flying" not in r.stdout, f"render refuses {what} before flying: {r.stderr.strip()}")
+video = os.path.join(work, "late.mp4")
+r = run("render", nominal, "--out", video, "--start", "500", "--end", "600", "--width", "160", "--height", "90")
+check(refused(r, "--start 500 s is after the run", "recorded from") and not os.path.exists(video),
+      "render refuses a range past the run, no one-frame video: " + r.stderr.strip())
+
+# The container follows the extension.
+probe = shutil.which("ffprobe")
+for ext, container, codec in (("mkv", "matroska", "h264"), ("webm", "webm", "vp9"), ("mov", "mov", "h264")):
+    video = os.path.join(work, "clip." + ext)
+    r = run("render", nominal, "--out", video, "--width", "160", "--height", "90", "--start", "60", "--end", "61")
+    check(r.returncode == 0 and os.path.getsize(video) > 0 if os.path.exists(video) else False,
+          f"render --out clip.{ext}" + ("" if r.returncode == 0 else ": " + r.stderr.strip()[-200:]))
+    if probe and os.path.exists(video):
+        p = subprocess.run([probe, "-v", "error", "-show_entries", "format=format_name:stream=codec_name", "-of",
+                            "default=noprint_wrappers=1", video], capture_output=True, text=True, timeout=60)
+        check(f"codec_name={codec}" in p.stdout and container in p.stdout,
+              f"clip.{ext} is {codec} in {container}: {' '.join(p.stdout.split())}")
+
+check.finish("first hour")
