@@ -169,6 +169,18 @@ def bag_attitude_figure(by_strategy, folder):
     return save(fig, folder, "bag_extraction_attitude.png")
 
 
+# The unit a column name ends in (cases.csv: "initial.alpha_deg"), as an axis shows it.
+COLUMN_UNITS = {"deg": "deg", "dps": "deg/s", "m": "m", "kg": "kg", "s": "s", "N": "N", "Pa": "Pa", "J": "J",
+                "m2": "m$^2$", "m3": "m$^3$", "mps": "m/s", "mps2": "m/s$^2$", "kgm2": "kg m$^2$", "Npm": "N/m",
+                "Nspm": "N s/m", "kgpm3": "kg/m$^3$", "kgpm": "kg/m", "K": "K", "Hz": "Hz"}
+
+
+def split_unit(name):
+    """("initial.alpha", "deg") for "initial.alpha_deg"; (name, "") for a column without a unit."""
+    stem, _, unit = name.rpartition("_")
+    return (stem, COLUMN_UNITS[unit]) if stem and unit in COLUMN_UNITS else (name, "")
+
+
 def sensitivity_figure(by_strategy, inputs, folder, strategy):
     """Min total AoA against every dispersed input, for one strategy."""
     rows = by_strategy[strategy]
@@ -182,11 +194,13 @@ def sensitivity_figure(by_strategy, inputs, folder, strategy):
         x = column(rows, name)
         ax.scatter(x, y, s=4, alpha=0.4, color=colour(strategy), edgecolors="none")
         ok = np.isfinite(x) & np.isfinite(y)
+        stem, unit = split_unit(name)
         if ok.sum() > 2 and np.std(x[ok]) > 0:
             r = np.corrcoef(x[ok], y[ok])[0, 1]
-            ax.set_title(f"{name}\nr = {r:+.2f}", fontsize=8)
+            ax.set_title(f"{stem}\nr = {r:+.2f}", fontsize=8)
         else:
-            ax.set_title(name, fontsize=8)
+            ax.set_title(stem, fontsize=8)
+        ax.set_xlabel(unit if unit else "(no unit)", fontsize=7)
         ax.axhline(90, color="k", linestyle="--", linewidth=0.8)
         ax.tick_params(labelsize=7)
     for k in range(n, lines * cols):

@@ -134,6 +134,18 @@ std::string_view siUnit(Dimension d) {
   return "?";
 }
 
+std::string columnUnit(std::string_view symbol) {
+  if (symbol == "1" || symbol.empty()) return "";
+  if (symbol == "1/s") return "Hz";
+  if (symbol == "deg/s") return "dps";
+  std::string out;
+  for (const char c : symbol) {
+    if (c == '/') out += "p";            // per: m/s -> mps, kg/m^3 -> kgpm3
+    else if (c != '^' && c != '*') out += c;  // m^2 -> m2, kg*m^2 -> kgm2, N*s/m -> Nspm
+  }
+  return out;
+}
+
 std::optional<UnitInfo> lookupUnit(std::string_view symbol) {
   for (const auto& row : kUnits) {
     if (row.symbol == symbol) return UnitInfo{row.dimension, row.toSi};

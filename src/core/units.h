@@ -34,6 +34,10 @@ std::string_view dimensionName(Dimension d);
 // The SI unit symbol of a dimension, e.g. "m", used in messages and docs.
 std::string_view siUnit(Dimension d);
 
+// A unit symbol as a column name spells it, the project's convention ("m/s" -> "mps", "deg/s" ->
+// "dps", "m^2" -> "m2", "kg*m^2" -> "kgm2", "N/m" -> "Npm", "1/s" -> "Hz"); "" for "1" (no unit).
+std::string columnUnit(std::string_view symbol);
+
 struct UnitInfo {
   Dimension dimension;
   double toSi;  // SI value = value * toSi

@@ -10,6 +10,8 @@
 #include "core/output_file.h"
 #include "core/quoted_input.h"
 #include "core/csv_field.h"
+#include "core/units.h"
+#include "scene/dispersion_spec.h"
 
 namespace chutesim::mc {
 std::vector<std::string> riserLabels(const ScenarioSpec& scene) {
@@ -20,9 +22,18 @@ std::vector<std::string> riserLabels(const ScenarioSpec& scene) {
   return out;
 }
 
+InputColumn inputColumn(const std::string& path) {
+  const std::optional<DispersionPathMatch> match = matchDispersionPath(path);
+  if (!match) throw std::logic_error("cases.csv: no dispersion path " + path);
+  const std::string_view unit = match->rule->value.default_unit;
+  const std::string token = columnUnit(unit);
+  const std::optional<UnitInfo> info = lookupUnit(unit == "1" ? std::string_view() : unit);
+  return InputColumn{token.empty() ? path : path + "_" + token, info ? 1.0 / info->toSi : 1.0};
+}
+
 std::string casesHeader(const ScenarioSpec& scene, const std::vector<std::string>& riser_labels) {
   std::string h = "case,strategy,seed_key";
-  for (const DispersionSpec& d : scene.dispersions) h.append(",").append(d.path);
+  for (const DispersionSpec& d : scene.dispersions) h.append(",").append(inputColumn(d.path).name);
   h += ",outcome,release_reason,window_open_time_s,release_command_time_s,release_time_s,min_alpha_total_deg,"
        "apex_forward,alpha_at_bag_extraction_deg,beta_at_bag_extraction_deg,energy_at_release_J,free_flight_s";
   for (const std::string& l : riser_labels) h.append(",peak_T_").append(l).append("_N");
@@ -59,7 +70,7 @@ std::string casesRow(long case_index, const std::string& strategy, std::uint64_t
   field(std::to_string(case_index));
   field(strategy);
   field(std::to_string(seed_key));
-  for (const DrawnValue& v : drawn) number(v.value);
+  for (const DrawnValue& v : drawn) number(v.value * inputColumn(v.path).per_si);
   field(outcomeName(r.outcome));
   field(r.release_reason.empty() ? std::string_view("-") : std::string_view(r.release_reason));
   for (double v : {r.window_open_time_s, r.release_command_time_s, r.release_time_s, r.min_alpha_total_deg}) number(v);

@@ -19,6 +19,16 @@ inline constexpr const char* kFailuresHeader = "case,strategy,seed_key,diagnosti
 
 // Riser labels in the order the simulation creates them ("drogue_1", ...).
 std::vector<std::string> riserLabels(const ScenarioSpec& scene);
+// A dispersed input as cases.csv shows it (issue 17): in the scene's unit (deg for angles, deg/s
+// for rates, SI otherwise: the grammar's default unit of the attribute it disperses), the unit in
+// the column's name ("initial.alpha_deg", "vehicle.mass_kg"; a factor has none). A draw's SI value
+// times per_si is the value shown.
+struct InputColumn {
+  std::string name;
+  double per_si;
+};
+InputColumn inputColumn(const std::string& dispersion_path);
+
 // The header: case, strategy, seed_key, one column per dispersion path, the results, wall_time_s last.
 std::string casesHeader(const ScenarioSpec& scene, const std::vector<std::string>& riser_labels);
 // With riser lines in the scene (issue 7) the header and rows also carry riser_contact (0/1),

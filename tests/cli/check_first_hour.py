@@ -8,6 +8,7 @@ file), and writes the container its extension names (.mkv, .webm, .mov besides .
 Usage: check_first_hour.py CHUTESIM_BINARY SOURCE_DIR WORK_DIR
 Every program is started with an argument vector (never a shell string).
 """
+import csv
 import os
 import shutil
 import subprocess
@@ -80,5 +81,51 @@ for ext, container, codec in (("mkv", "matroska", "h264"), ("webm", "webm", "vp9
                             "default=noprint_wrappers=1", video], capture_output=True, text=True, timeout=60)
         check(f"codec_name={codec}" in p.stdout and container in p.stdout,
               f"clip.{ext} is {codec} in {container}: {' '.join(p.stdout.split())}")
+
+# Units on every column (issue 17): a dimensional value's column ends in its unit, every angle in
+# degrees (never rad), from the headers of a run, a dispersed campaign and a stress sweep.
+UNITS = ("s", "m", "kg", "N", "Pa", "J", "deg", "dps", "mps", "mps2", "m2", "m3", "kgm2", "Npm", "Nspm", "kgpm3",
+         "kgpm", "K", "Hz", "pct")
+# Columns that hold no dimensional value: names, flags, counts, ratios and factors.
+NO_UNIT = {"case", "strategy", "seed_key", "outcome", "release_reason", "apex_forward", "riser_contact", "contact_zones",
+           "phase", "mach", "quat_w", "quat_x", "quat_y", "quat_z", "nav_window_open", "point", "cases", "failed_cases",
+           "contact_cases", "steps", "diagnostic", "riser", "node", "zone", "sdr_window_frames", "sdr_rss_frames",
+           "sdr_pitch_frames", "sdr_both_frames"}
+FACTORS = ("_factor", "_scale", ".fill_constant")
+
+
+def header(path):
+    with open(path) as f:
+        return f.readline().strip().split(",")
+
+
+files = {}
+r = run("run", nominal, "--out", "units_run")
+files["timeseries.csv"] = os.path.join(work, "units_run", "timeseries.csv")
+r2 = run("mc", campaign, "--cases", "1", "--strategies", "baseline", "--threads", "1", "--out", "units_mc")
+files["cases.csv"] = os.path.join(work, "units_mc", "cases.csv")
+stress_scene = os.path.join(work, "short_stress.xml")
+with open(stress_scene, "w") as f:
+    f.write('<?xml version="1.0"?>\n<scene title="CDT-2-like, 4 s">\n'
+            f'  <include file="{os.path.join(source, "scenes", "stress", "cdt2_like.xml")}"/>\n'
+            '  <sequence max_time="4 s"/>\n</scene>\n')
+r3 = run("stress", stress_scene, "--grid", "alpha_deg=160", "--grid", "q_dps=-50", "--event", "drogue_mortar",
+         "--threads", "1", "--out", "units_stress", "--no-plots")
+for name in ("runs.csv", "grid.csv", "contacts.csv"):
+    files[name] = os.path.join(work, "units_stress", name)
+check(r.returncode == 0 and r2.returncode == 0 and r3.returncode == 0, "a run, a campaign and a stress sweep for the headers")
+for name, path in files.items():
+    if not os.path.exists(path):
+        check(False, name + " written")
+        continue
+    columns = header(path)
+    bare = [c for c in columns if c not in NO_UNIT and not c.endswith(FACTORS) and c.rpartition("_")[2] not in UNITS]
+    radians = [c for c in columns if c.endswith(("_rad", "_radps"))]
+    check(not bare and not radians, f"{name}: every dimensional column ends in its unit, angles in deg "
+                                    f"({len(columns)} columns; without a unit: {bare}; in radians: {radians})")
+with open(files["cases.csv"]) as f:
+    row = next(csv.DictReader(f))
+check(140 < float(row["initial.alpha_deg"]) < 190 and "initial.alpha" not in row,
+      f"cases.csv writes a dispersed angle in degrees: initial.alpha_deg = {row.get('initial.alpha_deg')}")
 
 check.finish("first hour")
