@@ -113,7 +113,7 @@ endforeach()
 
 install(TARGETS chutesim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY scenes assets DESTINATION ${CMAKE_INSTALL_DATADIR}/chutesim)
-install(FILES tools/plot_campaign.py tools/plot_stress.py DESTINATION ${CMAKE_INSTALL_DATADIR}/chutesim/tools)
+install(FILES tools/plot_campaign.py tools/plot_run.py tools/plot_stress.py DESTINATION ${CMAKE_INSTALL_DATADIR}/chutesim/tools)
 # The flight software for other projects: find_package(chutesim CONFIG COMPONENTS sdr) gives
 # chutesim::sdr, its headers (include/chutesim) and the version (examples/sdr_embed).
 install(TARGETS chutesim_sdr EXPORT chutesim-sdr ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -243,10 +243,14 @@ def landing_dispersion_figure(by_strategy, summary, folder):
     return save(fig, folder, "landing_dispersion.png")
 
 
-def read_series(case_dir, strategy):
-    path = os.path.join(case_dir, strategy, "timeseries.csv")
-    if not os.path.exists(path):
-        return None
+def file_tag(who):
+    """The file-name prefix of a figure's subject: "case 12" -> "case_12"."""
+    return who.replace(" ", "_")
+
+
+def read_run(run_dir):
+    """A run folder's timeseries.csv as arrays by column ("phase" as strings), with its summary.json."""
+    path = os.path.join(run_dir, "timeseries.csv")
     header, body = read_csv(path)
     data = {}
     for i, name in enumerate(header):
@@ -254,8 +258,14 @@ def read_series(case_dir, strategy):
             data[name] = [row[i] for row in body]
         else:
             data[name] = np.array([number(row[i], path, line, row, i) for row, line in zip(body, body.lines)])
-    data["summary"] = load_json(os.path.join(case_dir, strategy, "summary.json"))
+    data["summary"] = load_json(os.path.join(run_dir, "summary.json"))
     return data
+
+
+def read_series(case_dir, strategy):
+    """A strategy's run of the case flown by `chutesim plot`, or None when there is none."""
+    run_dir = os.path.join(case_dir, strategy)
+    return read_run(run_dir) if os.path.exists(os.path.join(run_dir, "timeseries.csv")) else None
 
 
 def window(series):
@@ -281,7 +291,7 @@ def span(series, before, after):
     return (t >= lo) & (t <= hi)
 
 
-def prediction_figure(series, folder, case, strategy, columns, scale, labels, ylabel, t_go_label, title):
+def prediction_figure(series, folder, who, strategy, columns, scale, labels, ylabel, t_go_label, title):
     """A predicting strategy's value of a release now and of its best release, and the time to go."""
     keep = span(series, 2, 1)
     t = series["t_s"][keep]
@@ -300,28 +310,28 @@ def prediction_figure(series, folder, case, strategy, columns, scale, labels, yl
     for ax in (ax1, ax2):
         mark_window(ax, series)
         ax.grid(alpha=0.3)
-    ax1.set_title(f"case {case}: {title}", fontsize=10)
+    ax1.set_title(f"{who}: {title}", fontsize=10)
     ax2.set_title("dotted: window open; dashed: release command", fontsize=8)
-    return save(fig, folder, f"case_{case}_{strategy}.png")
+    return save(fig, folder, f"{file_tag(who)}_{strategy}.png")
 
 
-def predictor_figure(series, folder, case):
+def predictor_figure(series, folder, who):
     """Figure 15: the predictor's energy now and predicted minimum, and the time to go."""
-    return prediction_figure(series, folder, case, "predictor", ("sdr_energy_now_J", "sdr_energy_min_J"), 1e3,
+    return prediction_figure(series, folder, who, "predictor", ("sdr_energy_now_J", "sdr_energy_min_J"), 1e3,
                              ("energy of a release now", "predicted minimum in the window"),
                              "rotational energy metric, eq. 31 (kJ)", "time to go to the minimum (s)",
                              "numeric predictor (paper figure 15)")
 
 
-def robust_figure(series, folder, case):
+def robust_figure(series, folder, who):
     """The robust strategy's scores (eq. 32 after each candidate release) and its time to go."""
-    return prediction_figure(series, folder, case, "robust", ("sdr_score_now_deg", "sdr_score_best_deg"), 1.0,
+    return prediction_figure(series, folder, who, "robust", ("sdr_score_now_deg", "sdr_score_best_deg"), 1.0,
                              ("after a release now", "after the best release left in the window"),
                              "predicted min total AoA, eq. 32 (deg)", "time to go to the best release (s)",
                              "robust strategy, the outcome of each reachable release")
 
 
-def percentages_figure(baseline, modified, folder, case, summary_scene):
+def percentages_figure(baseline, modified, folder, who, summary_scene):
     """Figures 10 and 12: the RSS-rate percentage (baseline) and the pitch-rate percentage (modified)."""
     panels = [(s, d) for s, d in (("baseline", baseline), ("modified", modified)) if d is not None]
     fig, axes = plt.subplots(len(panels), 1, figsize=(8, 3.2 * len(panels)), squeeze=False)
@@ -338,15 +348,26 @@ def percentages_figure(baseline, modified, folder, case, summary_scene):
         ax.axhline(summary_scene["trigger_pct"], color=colour(s), linestyle="--", linewidth=1, label="trigger")
         mark_window(ax, d)
         ax.set_ylabel("percent")
-        ax.set_title(f"case {case}: {s} (paper figure {'10' if s == 'baseline' else '12'})", fontsize=10)
+        ax.set_title(f"{who}: {s} (paper figure {'10' if s == 'baseline' else '12'})", fontsize=10)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="upper right")
     axes[-1, 0].set_xlabel("time (s)")
     fig.tight_layout()
-    return save(fig, folder, f"case_{case}_percentages.png")
+    return save(fig, folder, f"{file_tag(who)}_percentages.png")
 
 
-def phase_plane_figure(series_by_strategy, folder, case):
+def label_phase_planes(pitch, yaw):
+    """The axes of a pitch (alpha, q) and a yaw (beta, r) phase plane."""
+    pitch.set_xlabel("angle of attack (deg)")
+    pitch.set_ylabel("pitch rate q (deg/s)")
+    yaw.set_xlabel("sideslip (deg)")
+    yaw.set_ylabel("yaw rate r (deg/s)")
+    for ax in (pitch, yaw):
+        ax.grid(alpha=0.3)
+    pitch.legend(fontsize=8)
+
+
+def phase_plane_figure(series_by_strategy, folder, who):
     """Figures 9 and 11: pitch and yaw phase planes under the drogues, with each strategy's release."""
     fig, (pitch, yaw) = plt.subplots(1, 2, figsize=(11, 4.6))
     any_series = next(iter(series_by_strategy.values()))
@@ -358,18 +379,12 @@ def phase_plane_figure(series_by_strategy, folder, case):
         rel = d["summary"]["release_state"]
         pitch.plot(rel["alpha_deg"], rel["q_dps"], "o", color=colour(s), markersize=8, label=f"{s} release")
         yaw.plot(rel["beta_deg"], rel["r_dps"], "o", color=colour(s), markersize=8)
-    pitch.set_xlabel("angle of attack (deg)")
-    pitch.set_ylabel("pitch rate q (deg/s)")
-    yaw.set_xlabel("sideslip (deg)")
-    yaw.set_ylabel("yaw rate r (deg/s)")
-    for ax in (pitch, yaw):
-        ax.grid(alpha=0.3)
-    pitch.legend(fontsize=8)
-    fig.suptitle(f"case {case}: phase planes from 8 s before the window to its close (paper figures 9 and 11)")
-    return save(fig, folder, f"case_{case}_phase_planes.png")
+    label_phase_planes(pitch, yaw)
+    fig.suptitle(f"{who}: phase planes from 8 s before the window to its close (paper figures 9 and 11)")
+    return save(fig, folder, f"{file_tag(who)}_phase_planes.png")
 
 
-def aoa_history_figure(series_by_strategy, folder, case):
+def aoa_history_figure(series_by_strategy, folder, who):
     """Total AoA through release and free flight, one line per strategy."""
     fig, ax = plt.subplots(figsize=(8, 4))
     for s, d in series_by_strategy.items():
@@ -380,10 +395,10 @@ def aoa_history_figure(series_by_strategy, folder, case):
     ax.axhline(90, color="k", linewidth=0.8)
     ax.set_xlabel("time (s)")
     ax.set_ylabel("total angle of attack (deg)")
-    ax.set_title(f"case {case}: total AoA (dashed: each strategy's physical release)")
+    ax.set_title(f"{who}: total AoA (dashed: each strategy's physical release)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    return save(fig, folder, f"case_{case}_total_aoa.png")
+    return save(fig, folder, f"{file_tag(who)}_total_aoa.png")
 
 
 def ci(interval):
@@ -454,16 +469,17 @@ def main():
     case_figures = []
     if series:
         release = load_json(os.path.join(case_dir, "release_parameters.json"))
-        case_figures.append(("Total AoA through release", aoa_history_figure(series, folder, case)))
-        case_figures.append(("Phase planes (paper figures 9 and 11)", phase_plane_figure(series, folder, case)))
+        who = f"case {case}"
+        case_figures.append(("Total AoA through release", aoa_history_figure(series, folder, who)))
+        case_figures.append(("Phase planes (paper figures 9 and 11)", phase_plane_figure(series, folder, who)))
         if "baseline" in series or "modified" in series:
             case_figures.append(("RSS-rate and pitch-rate percentages (paper figures 10 and 12)",
-                                 percentages_figure(series.get("baseline"), series.get("modified"), folder, case,
+                                 percentages_figure(series.get("baseline"), series.get("modified"), folder, who,
                                                     release)))
         if "predictor" in series:
-            case_figures.append(("Numeric predictor (paper figure 15)", predictor_figure(series["predictor"], folder, case)))
+            case_figures.append(("Numeric predictor (paper figure 15)", predictor_figure(series["predictor"], folder, who)))
         if "robust" in series and "sdr_score_now_deg" in series["robust"]:
-            case_figures.append(("Robust strategy: predicted outcomes", robust_figure(series["robust"], folder, case)))
+            case_figures.append(("Robust strategy: predicted outcomes", robust_figure(series["robust"], folder, who)))
 
     report = [f"# Campaign report: {os.path.basename(manifest['scene'])}", "",
               f"Scene `{manifest['scene']}`, seed {manifest['seed']}, {summary['cases']} cases, strategies "

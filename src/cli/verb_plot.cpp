@@ -1,4 +1,4 @@
-// chutesim plot DIR [--case N]
+// chutesim plot DIR [--case N]   (DIR a campaign folder, or one run's folder)
 // The figures of a campaign folder and its report.md: the campaign-wide figures from cases.csv, and
 // the time-history figures of one case, which is flown again here by every strategy of the campaign
 // (bit-identical to its campaign rows) with its time history recorded.
@@ -17,6 +17,7 @@
 #include "core/output_file.h"
 #include "core/json_string.h"
 #include "core/number_format.h"
+#include "core/quoted_input.h"
 #include "mc/campaign.h"
 #include "mc/campaign_files.h"
 #include "mc/campaign_manifest.h"
@@ -67,7 +68,7 @@ long chooseCase(const std::string& cases_csv, const std::vector<std::string>& st
 }  // namespace
 
 const VerbSpec kPlotVerb{
-    "plot", "draw a campaign's figures and write its report.md",
+    "plot", "draw the figures of a campaign or of one run and write its report.md",
     "DIR", Operands::kOne,
     {{"case", "N", "the case whose time histories are drawn (default: the largest predictor gain over baseline)"}},
     "Draws the figures of the campaign folder DIR into DIR/plots and writes DIR/report.md with\n"
@@ -77,11 +78,34 @@ const VerbSpec kPlotVerb{
     "and 3-sigma ellipse, and for one case flown again with its time history: the predictor's\n"
     "energy and time to go (figure 15), the RSS and pitch-rate percentages (figures 10 and 12),\n"
     "and the phase planes with the release point (figures 9 and 11). Needs python3 with\n"
-    "matplotlib, numpy and scipy (Debian: python3-matplotlib python3-scipy).\n",
+    "matplotlib, numpy and scipy (Debian: python3-matplotlib python3-scipy).\n"
+    "\n"
+    "With a run folder (chutesim run --out DIR) it draws that run into DIR/plots and DIR/report.md:\n"
+    "altitude, speed, Mach and q; alpha, beta and total AoA with the trim and the 90 deg line; p, q\n"
+    "and r; riser tensions and drag areas; the phase planes with the release; and the strategy's\n"
+    "percentages, energy or predicted outcomes with its time to go. Events are marked on every time\n"
+    "axis.\n",
     {}};
+
+// A run folder (chutesim run): its figures and report by tools/plot_run.py.
+int plotRun(const Arguments& a, const fs::path& dir) {
+  if (a.has("case")) throw UsageError{"--case picks a case of a campaign; " + dir.string() + " is one run"};
+  std::cout.flush();  // before the child writes to the same stream
+  const std::string script = std::getenv("CHUTESIM_PLOT_RUN_SCRIPT") ? std::getenv("CHUTESIM_PLOT_RUN_SCRIPT")
+                                                                      : dataPath("tools/plot_run.py");
+  const int rc = runProgram({plotPython(), script, dir.string()});
+  if (rc != 0) throw std::runtime_error("the plot script failed (exit " + std::to_string(rc) + ")");
+  return 0;
+}
 
 int verbPlot(const Arguments& a) {
   const fs::path dir = a.positional()[0];
+  std::error_code ec;
+  if (!fs::exists(dir / "campaign.json", ec)) {
+    if (fs::exists(dir / "timeseries.csv", ec) && fs::exists(dir / "summary.json", ec)) return plotRun(a, dir);
+    throw UsageError{quotedInput(dir.string(), kQuotedPathChars) +
+                     " is neither a campaign folder (campaign.json) nor a run folder (timeseries.csv, summary.json)"};
+  }
   const mc::CampaignManifest manifest = mc::readManifest((dir / "campaign.json").string());
   const std::string cases_csv = (dir / "cases.csv").string();
   const long index = a.has("case") ? static_cast<long>(a.boundedValue("case", 0, 0, std::max(manifest.cases - 1, 0L)))

@@ -128,4 +128,27 @@ with open(files["cases.csv"]) as f:
 check(140 < float(row["initial.alpha_deg"]) < 190 and "initial.alpha" not in row,
       f"cases.csv writes a dispersed angle in degrees: initial.alpha_deg = {row.get('initial.alpha_deg')}")
 
+# plot RUN_DIR: one run's figures and report, for a nominal and an apex-forward run.
+apex = os.path.join(source, "scenes", "stress", "apex_forward_bag_extraction.xml")
+r = run("run", apex, "--out", "apex_run")
+check(r.returncode == 0, "an apex-forward run" + ("" if r.returncode == 0 else ": " + r.stderr.strip()[-200:]))
+r = run("run", os.path.join(source, "scenes", "drogue_failure.xml"), "--strategy", "predictor", "--out", "predictor_run")
+for folder, extra in (("units_run", []), ("apex_run", []), ("predictor_run", ["run_predictor.png"])):
+    r = run("plot", folder)
+    plots = os.path.join(work, folder, "plots")
+    want = ["attitude.png", "flight.png", "phase_planes.png", "rates.png", "risers.png"] + extra
+    have = sorted(os.listdir(plots)) if os.path.isdir(plots) else []
+    report = os.path.join(work, folder, "report.md")
+    text = open(report).read() if os.path.exists(report) else ""
+    check(r.returncode == 0 and all(w in have for w in want) and all(f"(plots/{w})" in text for w in want)
+          and "min total AoA (deg)" in text,
+          f"plot {folder}: {have}" + ("" if r.returncode == 0 else ": " + r.stderr.strip()[-300:]))
+with open(os.path.join(work, "apex_run", "report.md")) as f:
+    check("| apex forward | yes |" in f.read(), "the apex-forward run's report says so")
+r = run("plot", "apex_run", "--case", "3")
+check(refused(r, "--case picks a case of a campaign"), "plot RUN_DIR --case refused: " + r.stderr.strip())
+os.makedirs(os.path.join(work, "empty"), exist_ok=True)
+r = run("plot", "empty")
+check(refused(r, "is neither a campaign folder", "nor a run folder"), "plot of an empty folder: " + r.stderr.strip())
+
 check.finish("first hour")
