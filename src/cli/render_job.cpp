@@ -154,6 +154,7 @@ VideoReport renderVideo(const std::vector<RecordedRun>& runs, const VideoJob& jo
       report.png_s += secondsSince(start);
     }
     ++report.frames;
+    if (job.progress) job.progress(report.frames, frames);
   }
   if (video) {
     const auto start = std::chrono::steady_clock::now();

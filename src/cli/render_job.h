@@ -3,6 +3,7 @@
 // recorded one) into snapshots and a label, pick the snapshot of every video frame on a common
 // clock, draw one or two views side by side, and encode (and optionally save PNGs of) the frames.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,7 @@ struct VideoJob {
   double start_s = -1, end_s = -1;  // negative: around the release (see renderVideo)
   std::string mesh_path, font_path;
   int msaa = 4;             // multisamples per pixel; 0 or 1: none (faster, jagged edges)
+  std::function<void(long done, long total)> progress;  // after each frame (may be empty)
 };
 
 struct VideoReport {

@@ -52,10 +52,10 @@ int benchCampaign(const Arguments& a) {
     o.threads = t;
     o.out_dir = (fs::temp_directory_path() / ("chutesim-bench-" + std::to_string(getpid()) + "-" + std::to_string(t))).string();
     fs::remove_all(o.out_dir);
-    ProgressBar bar("bench " + std::to_string(t) + " thread" + (t > 1 ? "s" : ""));
+    ProgressBar bar("bench " + std::to_string(t) + " thread" + (t > 1 ? "s" : ""), "cases");
     const auto start = std::chrono::steady_clock::now();
     const mc::CampaignReport r = mc::runCampaign(scene, o, [&bar](long done, long total) {
-      bar.update(static_cast<int>(done), static_cast<int>(total));
+      bar.update(done, total);
     });
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     bar.finish();

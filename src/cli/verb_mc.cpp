@@ -65,7 +65,7 @@ const VerbSpec kMcVerb{
         {"out", "DIR", "campaign folder (default out/mc): cases.csv, failures.csv, summary.json"},
         {"shard", "K/N", "fly only the cases with index mod N == K (0-based), for clusters"},
         {"resume", "", "keep the finished rows of an interrupted run in --out and fly the rest"},
-        forceOption(),
+        forceOption(), quietOption(),
         {"seed", "S", "campaign seed (default 1): case k's dispersions are drawn from (seed, k, path)"},
         {"render-worst", "K", "then render the K rows of lowest min total AoA to DIR/render/case_N_<strategy>.mp4"},
     },
@@ -98,10 +98,11 @@ int verbMc(const Arguments& a) {
   const FolderLock lock(o.out_dir, "chutesim mc");
   claimOutputFolder(o.out_dir, "chutesim mc", {o.resume, a.has("force")});
 
-  ProgressBar bar("mc");
+  ProgressBar bar("mc", "rows", a.has("quiet"));  // one row per (case, strategy)
   const mc::CampaignReport report = mc::runCampaign(scene, o, [&bar](long done, long total) {
-    bar.update(static_cast<int>(done), static_cast<int>(total));
+    bar.update(done, total);
   });
+  bar.finish();
   const std::filesystem::path out(o.out_dir);
   const mc::CampaignSummary summary = mc::summarizeCases((out / "cases.csv").string());
   writeAtomically((out / "summary.json").string(), mc::summaryJson(summary));

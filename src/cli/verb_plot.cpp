@@ -13,6 +13,7 @@
 #include "cli/arguments.h"
 #include "cli/child_process.h"
 #include "cli/data_folder.h"
+#include "cli/progress_bar.h"
 #include "cli/verbs.h"
 #include "core/output_file.h"
 #include "core/json_string.h"
@@ -70,7 +71,8 @@ long chooseCase(const std::string& cases_csv, const std::vector<std::string>& st
 const VerbSpec kPlotVerb{
     "plot", "draw the figures of a campaign or of one run and write its report.md",
     "DIR", Operands::kOne,
-    {{"case", "N", "the case whose time histories are drawn (default: the largest predictor gain over baseline)"}},
+    {{"case", "N", "the case whose time histories are drawn (default: the largest predictor gain over baseline)"},
+     quietOption()},
     "Draws the figures of the campaign folder DIR into DIR/plots and writes DIR/report.md with\n"
     "them and the summary table: min total AoA histograms and densities per strategy (paper\n"
     "figures 16 and 18), alpha against beta at bag extraction (figure 17), min total AoA against\n"
@@ -122,6 +124,10 @@ int verbPlot(const Arguments& a) {
   const ScenarioSpec dispersed = mc::disperse(nominal, manifest.seed, static_cast<std::uint64_t>(index), nullptr);
   const Model model = buildModel(dispersed);
   const fs::path case_dir = dir / ("case_" + std::to_string(index));
+  const long flights = static_cast<long>(std::count_if(manifest.strategies.begin(), manifest.strategies.end(),
+                                                       [](const std::string& s) { return s != "oracle"; }));
+  ProgressBar bar("plot: case " + std::to_string(index), "flights", a.has("quiet"));
+  long flown_count = 0;
   for (const std::string& strategy : manifest.strategies) {
     if (strategy == "oracle") continue;
     Model flown = model;
@@ -129,7 +135,9 @@ int verbPlot(const Arguments& a) {
     RunOptions options;
     options.seed = mc::caseSeed(manifest.seed, static_cast<std::uint64_t>(index));
     flyRecorded(flown, options, (case_dir / strategy).string());
+    bar.update(++flown_count, flights);
   }
+  bar.finish();
   // The strategies' thresholds, for the percentage figures.
   writeAtomically((case_dir / "release_parameters.json").string(),
                   "{\"trigger_pct\": " + jsonNumber(model.scene.release.trigger_pct) + ", \"pitch_band_pct\": " +

@@ -9,6 +9,7 @@
 
 #include "cli/arguments.h"
 #include "cli/output_folder.h"
+#include "cli/progress_bar.h"
 #include "cli/render_job.h"
 #include "cli/run_overrides.h"
 #include "cli/verbs.h"
@@ -86,7 +87,7 @@ const VerbSpec kRenderVerb{
          {"camera", "chase|side|wide", "chase follows the capsule, side is a fixed side view, wide shows the whole cluster (default chase)"},
          {"start", "S", "first frame's time in s (default: 4 s before the window opens)"},
          {"end", "S", "last frame's time in s (default: 12 s after the release)"},
-         forceOption()},
+         forceOption(), quietOption()},
     }),
     "Renders a case offscreen (OSMesa, no GPU) and encodes it with ffmpeg: the capsule, canopies\n"
     "scaled by their inflation, risers coloured by tension and slack when slack, sky and sea, and a\n"
@@ -158,7 +159,10 @@ int verbRender(const Arguments& a) {
       runs.push_back(flyForRender(flown, seed, title));
     }
   }
+  ProgressBar bar("render", "frames", a.has("quiet"));
+  job.progress = [&bar](long done, long total) { bar.update(done, total); };
   const VideoReport r = renderVideo(runs, job);
+  bar.finish();
   const double frames = static_cast<double>(r.frames);
   std::cout << "render: " << r.frames << " frames of " << job.width << "x" << job.height << " at " << job.fps
             << " fps, t = " << formatNumber(r.start_s) << " to " << formatNumber(r.end_s) << " s ("

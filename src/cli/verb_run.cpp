@@ -31,7 +31,7 @@ const VerbSpec kRunVerb{
          {"case", "N", "fly case N of the campaign SCENE exactly as `chutesim mc` flies it: its dispersions drawn"}},
         runOverrideOptions(),
         {{"snapshots", "", "also write DIR/snapshots.csv, the renderer's input (chutesim render --from DIR)"},
-         forceOption()},
+         forceOption(), quietOption()},
     }),
     "Flies one case of SCENE from drogue deployment to 20 s (or the scene's run_after_release)\n"
     "after the drogue release, or with <sequence end=\"splashdown\"> on to the surface (landing\n"
@@ -60,9 +60,10 @@ int verbRun(const Arguments& a) {
 
   // The oracle tries the window on its grid, then the best release is flown again and recorded.
   if (model.scene.release.strategy == "oracle") {
-    ProgressBar bar("oracle");
+    ProgressBar bar("oracle", "trials", a.has("quiet"));
     const OracleResult oracle = runOracle(model, options.seed, model.scene.release.oracle_grid_s,
                                           [&bar](int done, int total) { bar.update(done, total); });
+    bar.finish();
     writeOracleCsv(oracle, (out / "oracle.csv").string());
     if (oracle.best < 0) throw std::runtime_error("oracle: no trial completed");
     options.release_offset_s = oracle.best_offset_s;

@@ -46,7 +46,7 @@ const VerbSpec kStressVerb{
         threadsOption(),
         {"out", "DIR", "sweep folder (default out/stress)"},
         {"resume", "", "keep the finished runs of an interrupted sweep in --out and fly the rest"},
-        forceOption(),
+        forceOption(), quietOption(),
         {"no-plots", "", "write the CSV files only (no Python)"},
     },
     "Sweeps the capsule's attitude and rates, imposed at EVENT, over a grid, with the scene's riser\n"
@@ -75,11 +75,11 @@ int verbStress(const Arguments& a) {
   const FolderLock lock(o.out_dir, "chutesim stress");  // through the plots, which write there too
   claimOutputFolder(o.out_dir, "chutesim stress", {o.resume, a.has("force")});
 
-  ProgressBar bar("stress");
+  ProgressBar bar("stress", "runs", a.has("quiet"));
   const auto start = std::chrono::steady_clock::now();
   mc::StressReport report;
   try {
-    report = mc::runStress(scene, o, [&bar](long done, long total) { bar.update(static_cast<int>(done), static_cast<int>(total)); });
+    report = mc::runStress(scene, o, [&bar](long done, long total) { bar.update(done, total); });
   } catch (const std::invalid_argument& e) {
     throw UsageError{e.what()};
   }

@@ -10,6 +10,8 @@ Every program is started with an argument vector (never a shell string).
 """
 import csv
 import os
+import pty
+import re
 import shutil
 import subprocess
 import sys
@@ -150,5 +152,34 @@ check(refused(r, "--case picks a case of a campaign"), "plot RUN_DIR --case refu
 os.makedirs(os.path.join(work, "empty"), exist_ok=True)
 r = run("plot", "empty")
 check(refused(r, "is neither a campaign folder", "nor a run folder"), "plot of an empty folder: " + r.stderr.strip())
+
+# Progress: plain lines every 10 % off a terminal, a bar on one, nothing with --quiet.
+r = run("mc", campaign, "--cases", "10", "--strategies", "baseline", "--threads", "2", "--out", "progress_lines")
+lines = [l for l in r.stderr.splitlines() if l.startswith("mc: ")]
+check(r.returncode == 0 and len(lines) == 10 and "\r" not in r.stderr and lines[-1].startswith("mc: 10/10 rows (100 %)")
+      and all(re.match(r"mc: \d+/10 rows \(\d+ %\), [0-9.]+ rows/s", l) for l in lines),
+      f"mc off a terminal: one line per 10 % ({len(lines)}): {lines[-1] if lines else r.stderr[-200:]}")
+r = run("mc", campaign, "--cases", "3", "--strategies", "baseline", "--threads", "2", "--out", "progress_quiet", "--quiet")
+check(r.returncode == 0 and r.stderr == "", "mc --quiet: nothing on stderr: " + repr(r.stderr[-200:]))
+r = run("render", nominal, "--out", "progress.mp4", "--width", "160", "--height", "90", "--start", "60", "--end", "63")
+frames = [l for l in r.stderr.splitlines() if l.startswith("render: ")]
+check(r.returncode == 0 and frames and "91/91 frames (100 %)" in frames[-1], f"render's progress: {frames[-1:] or r.stderr[-200:]}")
+master, slave = pty.openpty()
+p = subprocess.Popen([chutesim, "mc", campaign, "--cases", "4", "--strategies", "baseline", "--threads", "2", "--out",
+                      os.path.join(work, "progress_bar")], stdout=subprocess.DEVNULL, stderr=slave, cwd=work)
+os.close(slave)
+seen = b""
+while True:
+    try:
+        chunk = os.read(master, 4096)
+    except OSError:  # the child closed its side
+        break
+    if not chunk:
+        break
+    seen += chunk
+p.wait(timeout=600)
+os.close(master)
+check(p.returncode == 0 and b"\rmc [" in seen and b"4/4 rows (100 %)" in seen and seen.endswith(b"\n"),
+      f"mc on a terminal: a bar redrawn in place, its line ended: {seen[-120:]!r}")
 
 check.finish("first hour")

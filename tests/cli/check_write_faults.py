@@ -12,6 +12,7 @@ Every program is started with an argument vector (never a shell string).
 import csv
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -42,9 +43,13 @@ def run(args, limit=None, name=None):
     return subprocess.run([chutesim, *args], capture_output=True, text=True, timeout=1800, env=env)
 
 
+PROGRESS = re.compile(r"^[a-z][\w :]*: \d+/\d+ \w+ \(\d+ %\), ")
+
+
 def write_error(r, verb, folder, what):
-    """Exit 1 and exactly one line: 'chutesim VERB: cannot write <a file in folder>: No space left on device'."""
-    lines = [line for line in r.stderr.splitlines() if line.strip()]
+    """Exit 1 and exactly one line: 'chutesim VERB: cannot write <a file in folder>: No space left on device'
+    (the progress lines written off a terminal, "mc: 4/12 rows (33 %), ...", are not errors)."""
+    lines = [line for line in r.stderr.splitlines() if line.strip() and not PROGRESS.match(line)]
     one = lines[0] if lines else ""
     check(r.returncode == 1 and len(lines) == 1 and one.startswith(f"chutesim {verb}: cannot write {folder}")
           and one.endswith("No space left on device"), f"{what}: exit {r.returncode}, {lines[:2]}")
