@@ -112,6 +112,11 @@ foreach(folder scenes assets tools)
 endforeach()
 
 install(TARGETS chutesim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The manual page, written by the binary from the same tables as its --help.
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/chutesim.1 COMMAND chutesim man --out ${CMAKE_BINARY_DIR}/chutesim.1
+                   DEPENDS chutesim COMMENT "Writing the manual page chutesim.1")
+add_custom_target(chutesim_man ALL DEPENDS ${CMAKE_BINARY_DIR}/chutesim.1)
+install(FILES ${CMAKE_BINARY_DIR}/chutesim.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(DIRECTORY scenes assets DESTINATION ${CMAKE_INSTALL_DATADIR}/chutesim)
 install(FILES tools/plot_campaign.py tools/plot_run.py tools/plot_stress.py DESTINATION ${CMAKE_INSTALL_DATADIR}/chutesim/tools)
 # The flight software for other projects: find_package(chutesim CONFIG COMPONENTS sdr) gives

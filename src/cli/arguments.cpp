@@ -149,7 +149,12 @@ std::string verbHelp(const VerbSpec& spec) {
   if (!spec.description.empty() && spec.description.back() != '\n') out += "\n";
   std::vector<OptionDecl> all = spec.options;
   all.push_back(kHelpOption);
-  return out + "\n" + optionsHelp(all);
+  out += "\n" + optionsHelp(all);
+  if (!spec.examples.empty()) {
+    out += "\nexamples:\n";
+    for (const std::string& e : spec.examples) out += "  " + e + "\n";
+  }
+  return out;
 }
 
 std::optional<Arguments> parseVerb(const std::vector<std::string>& args, const VerbSpec& spec) {

@@ -33,6 +33,7 @@ struct VerbSpec {
   std::vector<OptionDecl> options;
   std::string description;               // the paragraphs after the usage lines, as written
   std::vector<std::string> other_forms;  // further usage lines, e.g. "chutesim render --from RUN_DIR --out FILE.mp4"
+  std::vector<std::string> examples;     // whole command lines, shown under "examples:"
 };
 
 class Arguments {

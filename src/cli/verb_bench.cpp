@@ -52,7 +52,7 @@ int benchCampaign(const Arguments& a) {
     o.threads = t;
     o.out_dir = (fs::temp_directory_path() / ("chutesim-bench-" + std::to_string(getpid()) + "-" + std::to_string(t))).string();
     fs::remove_all(o.out_dir);
-    ProgressBar bar("bench " + std::to_string(t) + " thread" + (t > 1 ? "s" : ""), "cases");
+    ProgressBar bar("bench " + std::to_string(t) + " thread" + (t > 1 ? "s" : ""), "rows");
     const auto start = std::chrono::steady_clock::now();
     const mc::CampaignReport r = mc::runCampaign(scene, o, [&bar](long done, long total) {
       bar.update(done, total);
@@ -158,7 +158,10 @@ const VerbSpec kBenchVerb{
     "Bullet world, the shared ride's saving and the speed-up between thread counts.\n",
     {"chutesim bench --campaign SCENE [--cases N] [--threads LIST]",
      "chutesim bench --stress SCENE [--repeats N]",
-     "chutesim bench --render [SCENE] [--width W --height H] [--msaa N]"}};
+     "chutesim bench --render [SCENE] [--width W --height H] [--msaa N]"},
+    {"chutesim bench",
+     "chutesim bench --campaign scenes/campaigns/drogue_failure.xml --cases 100 --threads 1,2",
+     "chutesim bench --render"}};
 
 int verbBench(const Arguments& a) {
   if (a.has("campaign")) return benchCampaign(a);

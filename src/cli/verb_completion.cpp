@@ -66,7 +66,8 @@ const VerbSpec kCompletionVerb{
     "Prints a completion script for SHELL (bash): the verbs, each verb's options, and the choices of\n"
     "an option that has them (--nav, --camera); other values complete as file names. Load it with\n"
     "  source <(chutesim completion bash)\n",
-    {}};
+    {},
+    {"source <(chutesim completion bash)"}};
 
 int verbCompletion(const Arguments& a) {
   if (a.positional()[0] != "bash") throw UsageError{"knows the bash shell only, not '" + a.positional()[0] + "'"};

@@ -19,7 +19,9 @@ const VerbSpec kInfoVerb{
     "Prints what the scene implies without flying it: free-flight trim and static stability\n"
     "limits from the aero tables, the hang equilibrium and steady descent under the deployed\n"
     "drogues at the window-opening altitude, and the closed-form periods of eq. 25-26.\n",
-    {}};
+    {},
+    {"chutesim info scenes/drogue_failure.xml",
+     "chutesim info --json scenes/nominal.xml"}};
 
 int verbInfo(const Arguments& a) {
   const Model model = buildModel(readScenario(a.positional()[0]));
@@ -64,7 +66,7 @@ int verbInfo(const Arguments& a) {
   std::cout << "chutesim info: " << model.scene.path << "\n";
   char line[160];
   for (const Row& r : rows) {
-    std::snprintf(line, sizeof line, "  %-26s %12.4f   %s\n", r.key, r.value, r.what);
+    std::snprintf(line, sizeof line, "  %-26s %12s   %s\n", r.key, peopleNumber(r.value).c_str(), r.what);
     std::cout << line;
   }
   return 0;

@@ -76,7 +76,10 @@ const VerbSpec kMcVerb{
     "at bag extraction, and paired exact McNemar tests; for a scene with <sequence end=\"splashdown\">\n"
     "also the landing speed percentiles and the landing point's mean, covariance and 3-sigma\n"
     "ellipse. Merge shards with chutesim merge.\n",
-    {}};
+    {},
+    {"chutesim mc scenes/campaigns/drogue_failure.xml --cases 100 --out out/df",
+     "chutesim mc scenes/campaigns/most_undamped.xml --cases 3000 --strategies baseline,predictor,robust --out out/mu --render-worst 3",
+     "chutesim mc scenes/campaigns/drogue_failure.xml --cases 3000 --shard 0/8 --out out/df/shard_0"}};
 
 int verbMc(const Arguments& a) {
   mc::CampaignOptions o;

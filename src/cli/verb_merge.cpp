@@ -34,7 +34,8 @@ const VerbSpec kMergeVerb{
     "case and strategy, and writes its summary.json. The shards must be of one campaign (their\n"
     "campaign.json agree but for the shard). Every (case, strategy) must be present exactly once:\n"
     "duplicates are an error, and gaps are listed (exit code 1).\n",
-    {}};
+    {},
+    {"chutesim merge out/df/shard_0 out/df/shard_1 --out out/df/merged"}};
 
 int verbMerge(const Arguments& a) {
   const auto out_dir = a.value("out");  // required (kSpec)

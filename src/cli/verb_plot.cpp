@@ -87,7 +87,10 @@ const VerbSpec kPlotVerb{
     "and r; riser tensions and drag areas; the phase planes with the release; and the strategy's\n"
     "percentages, energy or predicted outcomes with its time to go. Events are marked on every time\n"
     "axis.\n",
-    {}};
+    {},
+    {"chutesim plot out/df",
+     "chutesim plot out/df --case 1352",
+     "chutesim plot out/nominal"}};
 
 // A run folder (chutesim run): its figures and report by tools/plot_run.py.
 int plotRun(const Arguments& a, const fs::path& dir) {
@@ -108,6 +111,7 @@ int verbPlot(const Arguments& a) {
     throw UsageError{quotedInput(dir.string(), kQuotedPathChars) +
                      " is neither a campaign folder (campaign.json) nor a run folder (timeseries.csv, summary.json)"};
   }
+  const std::string script = plotScript();  // found (or refused) before any case is flown
   const mc::CampaignManifest manifest = mc::readManifest((dir / "campaign.json").string());
   const std::string cases_csv = (dir / "cases.csv").string();
   const long index = a.has("case") ? static_cast<long>(a.boundedValue("case", 0, 0, std::max(manifest.cases - 1, 0L)))
@@ -145,7 +149,7 @@ int verbPlot(const Arguments& a) {
                       jsonNumber(model.scene.release.rate_hz) + "}\n");
   std::cout << "chutesim plot: case " << index << " flown by every strategy into " << case_dir.string() << "\n";
   std::cout.flush();  // before the child writes to the same stream
-  const int rc = runProgram({plotPython(), plotScript(), dir.string(), "--case", std::to_string(index)});
+  const int rc = runProgram({plotPython(), script, dir.string(), "--case", std::to_string(index)});
   if (rc != 0) throw std::runtime_error("the plot script failed (exit " + std::to_string(rc) + ")");
   return 0;
 }

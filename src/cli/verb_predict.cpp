@@ -75,7 +75,8 @@ const VerbSpec kPredictVerb{
     "parameters the flight software would get) and prints one JSON object: t_go_s,\n"
     "energy_now_J, energy_min_J, steps. --curve writes t_s, alpha_deg, beta_deg, p_dps, q_dps,\n"
     "r_dps, energy_J along the prediction (t_s from the release command).\n",
-    {}};
+    {},
+    {"chutesim predict scenes/drogue_failure.xml --alpha 150 --beta 0 --rates 0,10,0 --qbar 2300 --vinf 65 --window 5"}};
 
 int verbPredict(const Arguments& a) {
   const Model model = buildModel(readScenario(a.positional()[0]));

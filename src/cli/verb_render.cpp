@@ -95,7 +95,10 @@ const VerbSpec kRenderVerb{
     "the window and release, and APEX FORWARD when total AoA is below 90 deg. --compare flies the\n"
     "same dispersed case with two strategies and shows them side by side on a common clock.\n",
     {"chutesim render --compare SCENE --case N --strategies A,B --out FILE.mp4 ...",
-     "chutesim render --from RUN_DIR --out FILE.mp4 ..."}};
+     "chutesim render --from RUN_DIR --out FILE.mp4 ..."},
+    {"chutesim render scenes/drogue_failure.xml --strategy predictor --out out/predictor.mp4",
+     "chutesim render --compare scenes/campaigns/drogue_failure.xml --case 1352 --strategies baseline,predictor --out out/compare.mp4 --camera wide",
+     "chutesim render --from out/nominal --out out/nominal.webm --width 640 --height 360"}};
 
 int verbRender(const Arguments& a) {
   VideoJob job;
@@ -165,11 +168,11 @@ int verbRender(const Arguments& a) {
   bar.finish();
   const double frames = static_cast<double>(r.frames);
   std::cout << "render: " << r.frames << " frames of " << job.width << "x" << job.height << " at " << job.fps
-            << " fps, t = " << formatNumber(r.start_s) << " to " << formatNumber(r.end_s) << " s ("
-            << formatNumber(frames / job.fps) << " s of video)\n"
-            << "  drawing " << formatNumber(std::round(frames / std::max(r.render_s, 1e-9) * 10) / 10) << " frames/s, "
-            << "encoding " << formatNumber(std::round(frames / std::max(r.encode_s, 1e-9) * 10) / 10) << " frames/s"
-            << (job.frames_dir.empty() ? "" : ", PNG " + formatNumber(std::round(frames / std::max(r.png_s, 1e-9) * 10) / 10) + " frames/s")
+            << " fps, t = " << peopleNumber(r.start_s) << " to " << peopleNumber(r.end_s) << " s ("
+            << peopleNumber(std::round(frames / job.fps * 10) / 10) << " s of video)\n"
+            << "  drawing " << peopleNumber(std::round(frames / std::max(r.render_s, 1e-9) * 10) / 10) << " frames/s, "
+            << "encoding " << peopleNumber(std::round(frames / std::max(r.encode_s, 1e-9) * 10) / 10) << " frames/s"
+            << (job.frames_dir.empty() ? "" : ", PNG " + peopleNumber(std::round(frames / std::max(r.png_s, 1e-9) * 10) / 10) + " frames/s")
             << "\n";
   if (!job.out.empty()) std::cout << "  wrote " << job.out << "\n";
   if (!job.frames_dir.empty()) std::cout << "  wrote " << job.frames_dir << "/frame_*.png\n";

@@ -36,7 +36,10 @@ const VerbSpec kRunVerb{
     "Flies one case of SCENE from drogue deployment to 20 s (or the scene's run_after_release)\n"
     "after the drogue release, or with <sequence end=\"splashdown\"> on to the surface (landing\n"
     "time, speeds and point), prints a summary table and writes the run's files.\n",
-    {}};
+    {},
+    {"chutesim run scenes/nominal.xml --out out/nominal",
+     "chutesim run scenes/drogue_failure.xml --strategy predictor --out out/predictor",
+     "chutesim run scenes/campaigns/drogue_failure.xml --case 1352 --strategy baseline --out out/case_1352"}};
 
 int verbRun(const Arguments& a) {
   ScenarioSpec scene = readScenario(a.positional()[0]);

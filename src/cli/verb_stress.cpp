@@ -54,7 +54,8 @@ const VerbSpec kStressVerb{
     "in a campaign. DIR gets stress.json, runs.csv (one row per point and case), contacts.csv (one\n"
     "row per contact interval: riser, node, zone, place on the capsule, peak normal force, slide,\n"
     "damage), grid.csv (per point) and plots/contact_map.png, plots/damage_grid.png.\n",
-    {}};
+    {},
+    {"chutesim stress scenes/stress/apex_forward_bag_extraction.xml --grid alpha_deg=30:165:15 --grid q_dps=-40:50:10 --out out/sweep"}};
 
 int verbStress(const Arguments& a) {
   mc::StressOptions o;

@@ -8,7 +8,7 @@ const std::vector<Verb>& verbTable() {
       {&kRunVerb, verbRun},         {&kInfoVerb, verbInfo},       {&kValidateVerb, verbValidate},
       {&kMcVerb, verbMc},           {&kMergeVerb, verbMerge},     {&kRenderVerb, verbRender},
       {&kStressVerb, verbStress},   {&kPlotVerb, verbPlot},       {&kPredictVerb, verbPredict},
-      {&kBenchVerb, verbBench},     {&kCompletionVerb, verbCompletion},
+      {&kBenchVerb, verbBench},     {&kCompletionVerb, verbCompletion}, {&kManVerb, verbMan},
   };
   return verbs;
 }

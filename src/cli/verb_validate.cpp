@@ -15,7 +15,8 @@ const VerbSpec kValidateVerb{
     {},
     "Reads each scene with its includes, checks every element, attribute, unit and range, and\n"
     "loads its aero tables and mesh. Prints 'ok' or the first error as file:line: <element>: ...\n",
-    {}};
+    {},
+    {"chutesim validate scenes/nominal.xml scenes/drogue_failure.xml"}};
 
 int verbValidate(const Arguments& a) {
   int status = 0;

@@ -13,7 +13,7 @@ struct Verb {
 };
 
 extern const VerbSpec kRunVerb, kInfoVerb, kValidateVerb, kMcVerb, kMergeVerb, kRenderVerb, kStressVerb, kPlotVerb,
-    kPredictVerb, kBenchVerb, kCompletionVerb;
+    kPredictVerb, kBenchVerb, kCompletionVerb, kManVerb;
 
 // Every verb, in the order `chutesim --help` lists them (verb_table.cpp).
 const std::vector<Verb>& verbTable();
@@ -29,5 +29,6 @@ int verbPlot(const Arguments& args);
 int verbRender(const Arguments& args);
 int verbStress(const Arguments& args);
 int verbCompletion(const Arguments& args);
+int verbMan(const Arguments& args);
 
 }  // namespace chutesim::cli

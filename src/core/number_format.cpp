@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace chutesim {
 
@@ -23,6 +24,20 @@ std::string formatNumber(double value) {
   std::string s;
   appendNumber(s, value);
   return s;
+}
+
+std::string peopleNumber(double value) {
+  if (!std::isfinite(value)) return formatNumber(value);
+  char buf[64];
+  if (value == std::trunc(value) && std::fabs(value) < 1e15) {
+    std::snprintf(buf, sizeof buf, "%.0f", value);
+  } else {
+    const int magnitude = static_cast<int>(std::floor(std::log10(std::fabs(value))));
+    const int decimals = magnitude >= 3 ? 0 : 3 - magnitude;
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
+  }
+  // "-0" reads as a sign error to a person.
+  return std::string(buf) == "-0" ? "0" : buf;
 }
 
 }  // namespace chutesim

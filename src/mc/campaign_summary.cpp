@@ -222,13 +222,14 @@ std::string summaryJson(const CampaignSummary& s) {
 void printSummary(const CampaignSummary& s, std::ostream& out) {
   char line[256];
   out << "campaign: " << s.cases << " cases\n";
+  // The interval of the share below 90 deg in percent, beside its count (Clopper-Pearson, 95 %).
   std::snprintf(line, sizeof line, "  %-10s %6s %6s %9s %17s %8s %8s %8s %8s %14s %14s\n", "strategy", "N", "failed",
-                "<90 deg", "95% CI", "p0.135", "p1", "p5", "p50", "alpha_bag", "beta_bag");
+                "<90 deg", "95% CI (%)", "p0.135", "p1", "p5", "p50", "alpha_bag", "beta_bag");
   out << line;
   for (const StrategySummary& t : s.strategies) {
     std::snprintf(line, sizeof line,
-                  "  %-10s %6ld %6ld %9ld [%6.4f, %6.4f] %8.2f %8.2f %8.2f %8.2f %6.1f +- %4.1f %6.1f +- %4.1f\n",
-                  t.strategy.c_str(), t.n, t.failed, t.below_90, t.below_90_ci.lo, t.below_90_ci.hi, t.p0135, t.p1,
+                  "  %-10s %6ld %6ld %9ld   [%5.2f, %5.2f] %8.2f %8.2f %8.2f %8.2f %6.1f +- %4.1f %6.1f +- %4.1f\n",
+                  t.strategy.c_str(), t.n, t.failed, t.below_90, 100 * t.below_90_ci.lo, 100 * t.below_90_ci.hi, t.p0135, t.p1,
                   t.p5, t.p50, t.alpha_bag.mean, t.alpha_bag.stddev, t.beta_bag.mean, t.beta_bag.stddev);
     out << line;
   }

@@ -182,4 +182,33 @@ os.close(master)
 check(p.returncode == 0 and b"\rmc [" in seen and b"4/4 rows (100 %)" in seen and seen.endswith(b"\n"),
       f"mc on a terminal: a bar redrawn in place, its line ended: {seen[-120:]!r}")
 
+# Help with value names and examples, each example a command the parser takes; the manual page
+# from the same tables.
+verbs = [l.split()[0] for l in run("--help").stdout.split("verbs:")[1].splitlines() if l.strip()]
+manual = run("man")
+check(manual.returncode == 0 and manual.stdout.startswith(".TH CHUTESIM 1"), "chutesim man writes a roff page")
+examples = 0
+for verb in verbs:
+    h = run(verb, "--help")
+    text = h.stdout
+    check(h.returncode == 0 and f"usage: chutesim {verb}" in text, f"{verb} --help")
+    check(f".SS {verb}\n" in manual.stdout, f"the manual page has {verb}")
+    for option in re.findall(r"^  --([a-z-]+)", text, flags=re.M):
+        if option != "help" and "\\-\\-" + option.replace("-", "\\-") not in manual.stdout:
+            check(False, f"the manual page has {verb} --{option}")
+    if "examples:" not in text:
+        continue
+    for line in text.split("examples:")[1].strip().splitlines():
+        command = line.strip()
+        if not command.startswith("chutesim ") or any(op in command for op in ("&&", "|", "<(", ">")):
+            continue
+        examples += 1
+        args = command.split()[1:]
+        r = run(*args, "--help")  # the parser checks every option of the example, then answers --help
+        check(r.returncode == 0 and f"usage: chutesim {args[0]}" in r.stdout, f"the example parses: {command}: {r.stderr.strip()}")
+check(examples >= 15, f"{examples} examples in the verbs' help")
+r = run("render", "--help")
+check("--out FILE.mp4" in r.stdout and "--width W" in r.stdout and ".webm" in r.stdout,
+      "render --help names its values (FILE.mp4, W) and its containers")
+
 check.finish("first hour")
