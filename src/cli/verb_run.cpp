@@ -1,4 +1,5 @@
 // chutesim run SCENE [--out DIR] [--seed N] [--case N] ...
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -8,6 +9,7 @@
 #include "cli/progress_bar.h"
 #include "cli/run_overrides.h"
 #include "core/number_format.h"
+#include "core/quoted_input.h"
 #include "sim/oracle.h"
 #include "cli/verbs.h"
 #include "core/input_error.h"
@@ -31,6 +33,8 @@ const VerbSpec kRunVerb{
          {"case", "N", "fly case N of the campaign SCENE exactly as `chutesim mc` flies it: its dispersions drawn"}},
         runOverrideOptions(),
         {{"snapshots", "", "also write DIR/snapshots.csv, the renderer's input (chutesim render --from DIR)"},
+         {"snapshot-every", "S", "with --snapshots: seconds between snapshots (default 4 steps, 0.01 s); a video at F fps "
+                                 "moves smoothly up to 1/F s, and the file shrinks in proportion"},
          forceOption(), quietOption()},
     }),
     "Flies one case of SCENE from drogue deployment to 20 s (or the scene's run_after_release)\n"
@@ -57,6 +61,23 @@ int verbRun(const Arguments& a) {
   }
   applyRunOverrides(a, scene);
   const Model model = buildModel(scene);
+  if (const auto every = a.value("snapshot-every")) {
+    if (!a.has("snapshots")) throw UsageError{"--snapshot-every needs --snapshots"};
+    const double step = model.scene.integration.step_s;
+    double s = 0;
+    try {
+      std::size_t used = 0;
+      s = std::stod(*every, &used);
+      if (used != every->size()) s = -1;
+    } catch (const std::exception&) {
+      s = -1;
+    }
+    if (!(s >= step && s <= 10.0)) {
+      throw UsageError{"--snapshot-every wants seconds from one step (" + formatNumber(step) + " s) to 10 s, got " +
+                       quotedInput(*every)};
+    }
+    options.snapshot_every = static_cast<int>(std::lround(s / step));
+  }
   const std::filesystem::path out = a.value("out").value_or("out/run");
   claimOutputFolder(out.string(), "chutesim run", {false, a.has("force")});
   std::filesystem::create_directories(out);

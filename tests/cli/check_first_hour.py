@@ -211,4 +211,18 @@ r = run("render", "--help")
 check("--out FILE.mp4" in r.stdout and "--width W" in r.stdout and ".webm" in r.stdout,
       "render --help names its values (FILE.mp4, W) and its containers")
 
+# snapshots.csv at a coarser interval: the file shrinks in proportion and still renders.
+sizes = {}
+for label, extra in (("fine", []), ("coarse", ["--snapshot-every", "0.1"])):
+    r = run("run", nominal, "--snapshots", *extra, "--out", "snap_" + label)
+    path = os.path.join(work, "snap_" + label, "snapshots.csv")
+    sizes[label] = os.path.getsize(path) if r.returncode == 0 and os.path.exists(path) else 0
+check(sizes["coarse"] > 0 and 8 < sizes["fine"] / sizes["coarse"] < 12,
+      f"--snapshot-every 0.1 s against the default 0.01 s: {sizes['fine']} -> {sizes['coarse']} bytes")
+r = run("render", "--from", "snap_coarse", "--out", "coarse.mp4", "--width", "160", "--height", "90", "--quiet")
+check(r.returncode == 0 and os.path.getsize(os.path.join(work, "coarse.mp4")) > 0, "a coarse run renders" +
+      ("" if r.returncode == 0 else ": " + r.stderr.strip()[-200:]))
+r = run("run", nominal, "--snapshot-every", "0.1", "--out", "snap_refused")
+check(refused(r, "--snapshot-every needs --snapshots"), "--snapshot-every alone is refused: " + r.stderr.strip())
+
 check.finish("first hour")
