@@ -10,6 +10,7 @@
 
 #include "core/vec.h"
 #include "render/font_atlas.h"
+#include "render/riser_curve.h"
 #include "render/shader_program.h"
 
 namespace chutesim::render {
@@ -153,6 +154,17 @@ std::string fitted(Painter& p, FontStyle style, int size, std::string s, int max
   return s + "\u2026";
 }
 
+// `s` on at most two lines of `max_px`: broken at the last space that lets the first line fit, the
+// second shortened with an ellipsis when it must be.
+std::vector<std::string> wrapped(Painter& p, FontStyle style, int size, const std::string& s, int max_px) {
+  if (p.width(style, size, s) <= max_px) return {s};
+  for (std::size_t cut = s.rfind(' '); cut != std::string::npos && cut > 0; cut = s.rfind(' ', cut - 1)) {
+    const std::string first = s.substr(0, cut);
+    if (p.width(style, size, first) <= max_px) return {first, fitted(p, style, size, s.substr(cut + 1), max_px)};
+  }
+  return {fitted(p, style, size, s, max_px)};
+}
+
 // Top-left: the run and the state table (labels left, values right-aligned so digits stay put).
 PanelExtent drawStatePanel(Painter& p, const Snapshot& s, const RunLabel& label, int size) {
   const float fs = static_cast<float>(size);
@@ -169,22 +181,29 @@ PanelExtent drawStatePanel(Painter& p, const Snapshot& s, const RunLabel& label,
          kAmber);
   y += std::round(1.3f * static_cast<float>(big));
   if (!label.title.empty()) {
-    p.text(FontStyle::kRegular, size, x0, y, fitted(p, FontStyle::kRegular, size, label.title, inner), kDim);
-    y += line;
+    for (const std::string& part : wrapped(p, FontStyle::kRegular, size, label.title, inner)) {
+      p.text(FontStyle::kRegular, size, x0, y, part, kDim);
+      y += line;
+    }
   }
   const auto row = [&](const std::string& name, const std::string& value) {
     p.text(FontStyle::kRegular, size, x0, y, name, kDim);
     p.text(FontStyle::kBold, size, x1 - static_cast<float>(p.width(FontStyle::kBold, size, value)), y, value, kText);
     y += line;
   };
+  if (!label.case_text.empty()) row("case", label.case_text);
   row("time", format("%.2f s", s.t_s));
   row("phase", phaseText(s.phase));
   row("altitude", format("%.0f m", s.altitude_m));
   row("airspeed", format("%.1f m/s", s.airspeed_mps));
   char rates[96];
-  std::snprintf(rates, sizeof rates, "%+.1f %+.1f %+.1f \u00b0/s", s.rates_dps.x(), s.rates_dps.y(), s.rates_dps.z());
-  p.text(FontStyle::kRegular, size, x0, y, "p q r", kDim);
-  p.text(FontStyle::kRegular, size, x1 - static_cast<float>(p.width(FontStyle::kRegular, size, rates)), y, rates, kText);
+  std::snprintf(rates, sizeof rates, "%+.1f  %+.1f  %+.1f", s.rates_dps.x(), s.rates_dps.y(), s.rates_dps.z());
+  // The label, then the values right-aligned: on the same line when both fit with a gap, else below.
+  const std::string rates_label = "p q r \u00b0/s";
+  p.text(FontStyle::kRegular, size, x0, y, rates_label, kDim);
+  const int rates_w = p.width(FontStyle::kBold, size, rates);
+  if (p.width(FontStyle::kRegular, size, rates_label) + size + rates_w > inner) y += line;
+  p.text(FontStyle::kBold, size, x1 - static_cast<float>(rates_w), y, rates, kText);
   y += line;
   const float bottom = y - line + 0.45f * fs + pad;
   p.insertRect(panel, pad, pad, w, bottom - pad, kPanel);
@@ -239,6 +258,39 @@ PanelExtent drawAoaDial(Painter& p, const Snapshot& s, int view_w, int size) {
   p.text(FontStyle::kBold, big, cx - 0.5f * static_cast<float>(p.width(FontStyle::kBold, big, value)), value_y, value,
          apex_forward ? kApexRed : kText);
   return PanelExtent{left, pad, left + w, pad + h};
+}
+
+// Bottom-right: what the risers' colours mean: tension from 0 to the full-scale red, slack, and
+// contact with the capsule.
+void drawRiserLegend(Painter& p, int view_w, int view_h, int size) {
+  const float fs = static_cast<float>(size);
+  const float pad = std::round(0.6f * fs);
+  const int small = std::max(5, static_cast<int>(std::lround(0.85 * size)));
+  const float bar_w = std::round(8.0f * fs), bar_h = std::round(0.6f * fs);
+  const std::string full = format("%.0f kN", kRiserTensionFullScale_N / 1e3);
+  const float w = bar_w + 2 * pad, h = std::round(5.0f * fs);
+  const float left = static_cast<float>(view_w) - pad - w, top = static_cast<float>(view_h) - pad - h;
+  p.rect(left, top, w, h, kPanel);
+  const float x = left + pad;
+  float y = top + pad + static_cast<float>(p.ascender(FontStyle::kRegular, small));
+  p.text(FontStyle::kRegular, small, x, y, "riser tension", kDim);
+  y += 0.5f * fs;
+  constexpr int kSteps = 24;
+  for (int i = 0; i < kSteps; ++i) {
+    const Vec3 c = riserTensionColor(kRiserTensionFullScale_N * (i + 0.5) / kSteps);
+    p.rect(x + bar_w * static_cast<float>(i) / kSteps, y, bar_w / kSteps + 0.5f, bar_h,
+           Rgba{static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z()), 1.0f});
+  }
+  y += bar_h + static_cast<float>(p.ascender(FontStyle::kRegular, small)) + 0.2f * fs;
+  p.text(FontStyle::kRegular, small, x, y, "0", kDim);
+  p.text(FontStyle::kRegular, small, x + bar_w - static_cast<float>(p.width(FontStyle::kRegular, small, full)), y, full, kDim);
+  y += 0.3f * fs;
+  const auto swatch = [&](float sx, const Vec3& c, const std::string& text) {
+    p.rect(sx, y, bar_h, bar_h, Rgba{static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z()), 1.0f});
+    p.text(FontStyle::kRegular, small, sx + bar_h + 0.3f * fs, y + bar_h, text, kDim);
+  };
+  swatch(x, slackRiserColor(), "slack");
+  swatch(x + 0.5f * bar_w, riserContactColor(), "contact");
 }
 
 // Bottom-left: the release window and the release, as coloured chips.
@@ -343,13 +395,15 @@ Hud::~Hud() = default;
 
 int Hud::textSize(int view_width, int view_height) {
   const double basis = std::min(static_cast<double>(view_height), 0.9 * view_width);
-  return std::clamp(static_cast<int>(std::lround(basis / 38.0)), 11, 40);
+  // Scaled with the frame down to 6 px, so that a small frame (320x180) keeps the capsule in view.
+  return std::clamp(static_cast<int>(std::lround(basis / 38.0)), 6, 40);
 }
 
 void Hud::draw(const Snapshot& snapshot, const RunLabel& label, int view_width, int view_height) {
   const int size = textSize(view_width, view_height);
   Painter painter(m_impl->atlas);
   const PanelExtent state = drawStatePanel(painter, snapshot, label, size);
+  drawRiserLegend(painter, view_width, view_height, size);
   const PanelExtent dial = drawAoaDial(painter, snapshot, view_width, size);
   drawReleaseChips(painter, snapshot, label, view_height, size);
   if (snapshot.alpha_total_deg < 90) drawApexForward(painter, view_width, state, dial, size);

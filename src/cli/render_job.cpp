@@ -44,7 +44,7 @@ std::string meshPathFor(const ScenarioSpec& scene) {
   return scene.vehicle.mesh.empty() ? dataPath("assets/mesh/capsule.obj") : scene.vehicle.mesh;
 }
 
-RecordedRun flyForRender(const Model& model, std::uint64_t seed, const std::string& title) {
+RecordedRun flyForRender(const Model& model, std::uint64_t seed, const std::string& title, const std::string& case_text) {
   RunOptions options;
   options.seed = seed;
   if (model.scene.release.strategy == "oracle") {
@@ -60,6 +60,7 @@ RecordedRun flyForRender(const Model& model, std::uint64_t seed, const std::stri
   out.snapshots = memory.take();
   out.label.strategy = model.scene.release.strategy;
   out.label.title = title;
+  out.label.case_text = case_text;
   out.label.release_time_s = r.release_time_s;
   out.label.window_open_time_s = r.window_open_time_s;
   out.label.window_close_time_s = r.window_open_time_s >= 0 ? r.window_open_time_s + model.scene.sequence.window.length_s : -1;

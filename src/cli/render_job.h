@@ -21,7 +21,8 @@ struct RecordedRun {
 // Flies `model` (its release strategy; the oracle as its best release) with snapshots at the
 // executive's default rate (RunOptions::snapshot_every). A case that fails numerically is rendered
 // up to its fault, which is said on stderr.
-RecordedRun flyForRender(const Model& model, std::uint64_t seed, const std::string& title);
+RecordedRun flyForRender(const Model& model, std::uint64_t seed, const std::string& title,
+                         const std::string& case_text = "");
 // A run folder written by `chutesim run --snapshots`: snapshots.csv, summary.json, events.csv.
 RecordedRun loadRecordedRun(const std::string& dir);
 

@@ -69,7 +69,7 @@ std::vector<std::string> twoStrategies(const std::string& text) {
 }  // namespace
 
 const VerbSpec kRenderVerb{
-    "render", "render a case (or two strategies side by side) to an MP4 video, offscreen",
+    "render", "render a case (or two strategies side by side) to a video, offscreen",
     "SCENE", Operands::kOptionalOne,
     optionGroups({
         {{"out", "FILE.mp4", "the video (required unless --frames): .mp4, .mkv or .mov hold H.264, .webm VP9"},
@@ -118,8 +118,9 @@ int verbRender(const Arguments& a) {
   }
   job.start_s = seconds(a, "start");
   job.end_s = seconds(a, "end");
-  if (job.start_s >= 0 && job.end_s >= 0 && !(job.end_s > job.start_s)) {
-    throw UsageError{"--end " + formatNumber(job.end_s) + " s must come after --start " + formatNumber(job.start_s) + " s"};
+  // --end equal to --start is one frame, a still.
+  if (job.start_s >= 0 && job.end_s >= 0 && job.end_s < job.start_s) {
+    throw UsageError{"--end " + formatNumber(job.end_s) + " s comes before --start " + formatNumber(job.start_s) + " s"};
   }
   job.font_path = defaultFontPath();
   job.mesh_path = meshPathFor(ScenarioSpec{});
@@ -136,12 +137,13 @@ int verbRender(const Arguments& a) {
     if (a.positional().size() != 1) throw UsageError{"needs exactly one SCENE (or --from RUN_DIR)"};
     ScenarioSpec scene = readScenario(a.positional()[0]);
     std::uint64_t seed = a.unsignedValue("seed", 1);
-    std::string title = scene.title;
+    const std::string title = scene.title;
+    std::string case_text;
     if (a.has("case")) {
       const auto index = static_cast<unsigned long long>(a.boundedValue("case", 0, 0, 9999999));
       scene = mc::disperse(scene, seed, index, nullptr);
       seed = mc::caseSeed(seed, index);
-      title += ", case " + std::to_string(index);
+      case_text = std::to_string(index);
     }
     job.mesh_path = meshPathFor(scene);
     std::vector<std::string> strategies;
@@ -158,8 +160,8 @@ int verbRender(const Arguments& a) {
     for (const std::string& s : strategies) {
       Model flown = model;
       flown.scene.release.strategy = s;
-      std::cout << "render: flying " << title << " with " << s << "\n";
-      runs.push_back(flyForRender(flown, seed, title));
+      std::cout << "render: flying " << title << (case_text.empty() ? "" : ", case " + case_text) << " with " << s << "\n";
+      runs.push_back(flyForRender(flown, seed, title, case_text));
     }
   }
   ProgressBar bar("render", "frames", a.has("quiet"));

@@ -62,7 +62,7 @@ check(r.returncode == 0 and "has no <dispersion>: every case flies the same" in 
 for args, needles, what in (
         (["--out", "/missing/dir/x.mp4"], ["--out: no folder '/missing/dir'"], "a missing folder"),
         (["--out", os.path.join(work, "x.avi")], ["--out: a video is .mp4, .mkv, .mov or .webm"], "an unknown container"),
-        (["--out", os.path.join(work, "x.mp4"), "--start", "10", "--end", "5"], ["--end 5 s must come after --start 10 s"],
+        (["--out", os.path.join(work, "x.mp4"), "--start", "10", "--end", "5"], ["--end 5 s comes before --start 10 s"],
          "an end before the start")):
     r = run("render", nominal, *args)
     check(refused(r, *needles) and "flying" not in r.stdout, f"render refuses {what} before flying: {r.stderr.strip()}")

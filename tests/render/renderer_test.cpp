@@ -36,12 +36,14 @@ bool isGrey(const std::uint8_t* p) {
 }
 
 // Strongly red pixels of a view, leaving out its top-right corner (the AoA dial).
-long strongRedOutsideDial(const Image& im, const Viewport& vp) {
+long strongRedOutsideDial(const Image& im, const Viewport& vp) {  // and outside the riser legend
   long n = 0;
   for (int y = vp.y; y < vp.y + vp.height; ++y) {
     for (int x = vp.x; x < vp.x + vp.width; ++x) {
       const bool dial = x > vp.x + 0.62 * vp.width && y < vp.y + 0.45 * vp.height;
-      if (!dial && isStrongRed(im.pixel(x, y))) ++n;
+      // The riser-colour legend (bottom right) shows the full-scale red and the contact red always.
+      const bool legend = x > vp.x + 0.62 * vp.width && y > vp.y + 0.70 * vp.height;
+      if (!dial && !legend && isStrongRed(im.pixel(x, y))) ++n;
     }
   }
   return n;
