@@ -213,7 +213,9 @@ def complete(words):
     r = subprocess.run(["bash", "-c", cmd], capture_output=True, text=True)
     return r.stdout.split()
 check(complete(["chutesim", "st"]) == ["stress"], f"completes a verb: {complete(['chutesim', 'st'])}")
-check(complete(["chutesim", "run", "--sn"]) == ["--snapshots"], f"completes an option: {complete(['chutesim', 'run', '--sn'])}")
+check(complete(["chutesim", "run", "--st"]) == ["--strategy"], f"completes an option: {complete(['chutesim', 'run', '--st'])}")
+check(complete(["chutesim", "run", "--sn"]) == ["--snapshots", "--snapshot-every"],
+      f"offers every option of a shared start: {complete(['chutesim', 'run', '--sn'])}")
 check(complete(["chutesim", "render", "--camera", ""]) == ["chase", "side", "wide"],
       f"completes an option's choices: {complete(['chutesim', 'render', '--camera', ''])}")
 check(run("completion", "zsh").returncode == 2, "completion for an unknown shell is refused")
