@@ -1,6 +1,10 @@
 #include "cli/output_folder.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 #include <vector>
@@ -32,9 +36,19 @@ bool toolOutput(const fs::directory_entry& e) {
 
 }  // namespace
 
+void makeOutputFolder(const std::string& dir) {
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(dir, ec)) && !fs::is_directory(dir, ec)) throw FolderBusy(dir + " is not a folder");
+  fs::create_directories(dir, ec);
+  if (ec) throw FolderBusy("cannot make the folder " + dir + " (" + ec.message() + ")");
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) {
+    throw FolderBusy("cannot write in the folder " + dir + " (" + std::strerror(errno) + ")");
+  }
+}
+
 void claimOutputFolder(const std::string& dir, const std::string& command, FolderPolicy policy) {
   std::error_code ec;
-  if (!fs::exists(fs::symlink_status(dir, ec)) || policy.resume) return;
+  if (!fs::exists(fs::symlink_status(dir, ec)) || policy.resume) return makeOutputFolder(dir);
   if (!fs::is_directory(dir, ec)) throw FolderBusy(dir + " is not a folder");
   std::vector<fs::directory_entry> ours;
   std::vector<std::string> names;
@@ -45,7 +59,7 @@ void claimOutputFolder(const std::string& dir, const std::string& command, Folde
     if (toolOutput(e)) ours.push_back(e);
   }
   if (ec) throw WriteError(dir, ec.message());
-  if (names.empty()) return;
+  if (names.empty()) return makeOutputFolder(dir);
   if (!policy.force) {
     std::sort(names.begin(), names.end());
     std::string shown;
@@ -59,6 +73,7 @@ void claimOutputFolder(const std::string& dir, const std::string& command, Folde
     fs::remove_all(e.path(), ec);  // a symbolic link is removed, never followed
     if (ec) throw WriteError(e.path().string(), ec.message());
   }
+  makeOutputFolder(dir);
 }
 
 }  // namespace chutesim::cli

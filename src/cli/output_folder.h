@@ -15,7 +15,13 @@ struct FolderPolicy {
 };
 
 // Throws FolderBusy (exit 2) for a folder holding outputs the command may not replace; otherwise
-// clears them if forced. Never follows a symbolic link out of the folder.
+// clears them if forced. Never follows a symbolic link out of the folder. Then makes the folder
+// (with its parents) and checks it can be written, so that an output path no file can be written
+// to is refused in one line before any work (issue 17).
 void claimOutputFolder(const std::string& dir, const std::string& command, FolderPolicy policy);
+
+// Makes `dir` (with its parents) and checks this process may write in it; FolderBusy (exit 2)
+// naming the folder and the reason otherwise.
+void makeOutputFolder(const std::string& dir);
 
 }  // namespace chutesim::cli

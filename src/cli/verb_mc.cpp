@@ -98,6 +98,7 @@ int verbMc(const Arguments& a) {
     logWarning(a.positional()[0] + " has no <dispersion>: every case flies the same nominal scene (only the "
                "turbulence's random streams differ between cases)");
   }
+  makeOutputFolder(o.out_dir);  // a folder no file can go to is refused before the lock and the work
   const FolderLock lock(o.out_dir, "chutesim mc");
   claimOutputFolder(o.out_dir, "chutesim mc", {o.resume, a.has("force")});
 

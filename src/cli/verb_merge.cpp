@@ -44,6 +44,17 @@ int verbMerge(const Arguments& a) {
   std::map<std::pair<long, std::string>, std::string> rows;
   std::vector<std::string> failure_rows;
   mc::CampaignManifest manifest;
+  // Up front: each shard once, and the output none of them (--force would clear a shard).
+  for (size_t i = 0; i < a.positional().size(); ++i) {
+    const std::string& dir = a.positional()[i];
+    std::error_code ec;
+    if (fs::equivalent(dir, *out_dir, ec)) throw UsageError{"--out " + *out_dir + " is one of the shards"};
+    for (size_t j = 0; j < i; ++j) {
+      if (dir == a.positional()[j] || fs::equivalent(dir, a.positional()[j], ec)) {
+        throw UsageError{"the shard " + dir + " is given twice"};
+      }
+    }
+  }
   for (const std::string& dir : a.positional()) {
     const mc::CampaignManifest m = mc::readManifest((fs::path(dir) / "campaign.json").string());
     if (dir == a.positional().front()) manifest = m;
@@ -97,6 +108,7 @@ int verbMerge(const Arguments& a) {
       if (!rows.count({k, s})) gaps.push_back(std::to_string(k) + " " + s);
     }
   }
+  makeOutputFolder(*out_dir);
   const FolderLock lock(*out_dir, "chutesim merge");
   claimOutputFolder(*out_dir, "chutesim merge", {false, a.has("force")});
   mc::writeManifest(manifest, (fs::path(*out_dir) / "campaign.json").string());

@@ -80,7 +80,6 @@ int verbRun(const Arguments& a) {
   }
   const std::filesystem::path out = a.value("out").value_or("out/run");
   claimOutputFolder(out.string(), "chutesim run", {false, a.has("force")});
-  std::filesystem::create_directories(out);
 
   // The oracle tries the window on its grid, then the best release is flown again and recorded.
   if (model.scene.release.strategy == "oracle") {

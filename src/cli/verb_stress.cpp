@@ -73,6 +73,7 @@ int verbStress(const Arguments& a) {
   const ScenarioSpec scene = readScenario(a.positional()[0]);
   o.event = a.value("event").value_or(scene.impose ? scene.impose->event : "release");
   if (o.resume && a.has("force")) throw UsageError{"--resume continues a folder, --force clears it: not both"};
+  makeOutputFolder(o.out_dir);  // a folder no file can go to is refused before the lock and the work
   const FolderLock lock(o.out_dir, "chutesim stress");  // through the plots, which write there too
   claimOutputFolder(o.out_dir, "chutesim stress", {o.resume, a.has("force")});
 

@@ -71,6 +71,31 @@ r = run("render", nominal, "--out", video, "--start", "500", "--end", "600", "--
 check(refused(r, "--start 500 s is after the run", "recorded from") and not os.path.exists(video),
       "render refuses a range past the run, no one-frame video: " + r.stderr.strip())
 
+# An output folder no file can go to is refused in one line before any work, for every verb that
+# writes one; merge refuses a shard given twice and an --out that is one of its shards (with
+# --force it would clear that shard).
+stress_apex = os.path.join(source, "scenes", "stress", "apex_forward_bag_extraction.xml")
+with open(os.path.join(work, "a_file"), "w") as f:
+    f.write("not a folder\n")
+for args in (["run", nominal], ["mc", campaign, "--cases", "1"], ["stress", stress_apex, "--grid", "alpha_deg=160"],
+             ["render", nominal, "--out", os.path.join(work, "f.mp4"), "--frames"]):
+    for bad, needle in (("/proc/no_such_folder", "cannot make the folder /proc/no_such_folder"),
+                        (os.path.join(work, "a_file"), "a_file is not a folder")):
+        r = run(*args, *([] if args[-1] == "--frames" else ["--out"]), bad)
+        check(refused(r, needle) and "flying" not in r.stdout, f"{args[0]} --out {os.path.basename(bad)}: {r.stderr.strip()}")
+for k in (0, 1):
+    run("mc", campaign, "--cases", "2", "--shard", f"{k}/2", "--strategies", "baseline", "--threads", "1",
+        "--out", f"shard_{k}", "--quiet")
+r = run("merge", "shard_0", "./shard_0", "shard_1", "--out", "merged")
+check(refused(r, "the shard ./shard_0 is given twice"), "merge refuses a shard given twice: " + r.stderr.strip())
+r = run("merge", "shard_0", "shard_1", "--out", "shard_1", "--force")
+check(refused(r, "--out shard_1 is one of the shards") and os.path.exists(os.path.join(work, "shard_1", "cases.csv")),
+      "merge --force refuses to write over a shard, which stays: " + r.stderr.strip())
+r = run("merge", "shard_0", "shard_1", "--out", "/proc/no_such_folder")
+check(refused(r, "cannot make the folder /proc/no_such_folder"), "merge to a folder it cannot make: " + r.stderr.strip())
+r = run("merge", "shard_0", "shard_1", "--out", "merged")
+check(r.returncode == 0 and os.path.exists(os.path.join(work, "merged", "summary.json")), "the shards merge")
+
 # The container follows the extension.
 probe = shutil.which("ffprobe")
 for ext, container, codec in (("mkv", "matroska", "h264"), ("webm", "webm", "vp9"), ("mov", "mov", "h264")):
