@@ -10,7 +10,7 @@ point). Writes into DIR/plots/:
                     heat-shield nose), its zone bands and features, and every contact interval at
                     the place of its peak: marker size by peak normal force, colour by damage
   damage_grid.png   the worst riser damage of each grid point: a heat map over two parameters (with
-                    the peak contact force written in the cells of a small grid), a bar chart over
+                    its damage and peak contact force written in the cells of a small grid), a bar chart over
                     one, and over three or more the maximum over all but the first two
 Malformed input stops it with one line `plot_stress: FILE:LINE: what` and a non-zero exit.
 """
@@ -318,12 +318,48 @@ def fmt_energy(joule):
     return f"{joule:.3g}" if joule < 1000 else f"{joule:,.0f}"
 
 
+def fmt_energy_unit(joule):
+    """An energy with its unit, three figures: J below 1 kJ, then kJ and MJ."""
+    for scale, unit in ((1e6, "MJ"), (1e3, "kJ")):
+        if joule >= 0.9995 * scale:
+            return f"{joule / scale:.3g} {unit}"
+    return f"{joule:.3g} J"
+
+
+def damage_ticks(bar, norm, logarithmic):
+    """Colour-bar ticks a reader can read off: on a log scale over two decades or less, 1, 2 and 5
+    of each decade (matplotlib labels only the decades, often one), else every decade."""
+    if not logarithmic:
+        return
+    lo, hi = float(norm.vmin), float(norm.vmax)
+    first, last = math.floor(math.log10(lo)), math.ceil(math.log10(hi))
+    steps = (1, 2, 5) if last - first <= 2 else (1,)
+    ticks = [m * 10.0 ** e for e in range(first, last + 1) for m in steps if lo <= m * 10.0 ** e <= hi]
+    if len(ticks) < 2:
+        ticks = [float(f"{v:.2g}") for v in (lo, math.sqrt(lo * hi), hi)]
+    bar.ax.minorticks_off()
+    bar.set_ticks(ticks)
+    bar.set_ticklabels([f"{t:,.0f}" if t >= 1 else f"{t:.0e}" for t in ticks])
+
+
 def damage_norm(positive):
     """Log colours when the positive damage spans more than a decade, else linear from zero."""
     lo, hi = float(np.min(positive)), float(np.max(positive))
     if hi > 10 * lo:
         return LogNorm(vmin=lo, vmax=hi), True
     return Normalize(vmin=0.0, vmax=hi), False
+
+
+def contact_counts(points, contacts):
+    """The sweep's two contact counts, each named (issue 17): a case is touched when any riser node
+    touched the capsule (a contact interval, contacts.csv); it has riser contact (runs.csv
+    riser_contact, grid.csv contact_cases) when one riser's load on one zone reached the line's
+    contact_threshold."""
+    n_cases = sum(p["cases"] for p in points.values())
+    touched = len({(c["point"], c["case"]) for c in contacts})
+    loaded = sum(p["contact"] for p in points.values())
+    return (f"touched in {touched} of {n_cases} cases, riser contact (a riser's load reached its contact "
+            f"threshold) in {loaded}")
 
 
 def scene_name(sweep):
@@ -359,7 +395,10 @@ def feature_colour(zone, k):
 
 
 def draw_surface(ax, sweep, top):
-    """The zone bands as horizontal strips (named on the right axis) and the features as boxes."""
+    """The zone bands as horizontal strips (named on the right axis) and the features as boxes.
+    Returns the right axis and the features' labels, to be placed by place_labels once the figure's
+    layout is final."""
+    labels = []
     for k, b in enumerate(sweep["bands"]):
         ax.axhspan(b["from_m"], b["to_m"], color=band_colour(b["zone"], k), zorder=0, linewidth=0)
         ax.axhline(b["to_m"], color="0.55", linewidth=0.7, zorder=1)
@@ -383,10 +422,39 @@ def draw_surface(ax, sweep, top):
         if label_x < -168 or label_x > 168:  # on the seam: the label inside the map, at its left edge
             label_x, align = -179.0, "left"
         y = f["meridian_m"] + f["half_height_m"] + 0.02 * top
-        ax.text(label_x, y, f["zone"].replace("_", " "), color=c, fontsize=7.5, ha=align, va="bottom",
-                fontweight="bold", zorder=6,
-                bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor="none", alpha=0.75))
-    return right
+        labels.append(ax.text(label_x, y, f["zone"].replace("_", " "), color=c, fontsize=7.5, ha=align, va="bottom",
+                              fontweight="bold", zorder=6,
+                              bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor="none", alpha=0.75)))
+    return right, labels
+
+
+def place_labels(ax, labels):
+    """The feature labels without overlaps (issue 17: "attach fittingsch fittings"): labels of one name
+    whose boxes overlap become one label centred over their features; any other label that would
+    overlap one placed before it moves up by its own height until it is clear."""
+    renderer = ax.figure.canvas.get_renderer()
+    to_data = ax.transData.inverted()
+    groups = []  # [text, [x of each merged feature]]
+    for text in sorted(labels, key=lambda t: t.get_position()[0]):
+        box = text.get_window_extent(renderer)
+        same = next((g for g in groups if g[0].get_text() == text.get_text()
+                     and g[0].get_window_extent(renderer).overlaps(box)), None)
+        if same is None:
+            groups.append([text, [text.get_position()[0]]])
+            continue
+        same[1].append(text.get_position()[0])
+        text.remove()
+        same[0].set_x(sum(same[1]) / len(same[1]))
+    placed = []
+    for text, _ in groups:
+        for _ in range(12):
+            box = text.get_window_extent(renderer)
+            if not any(box.overlaps(p.get_window_extent(renderer)) for p in placed):
+                break
+            x, y = text.get_position()
+            lift = to_data.transform((0, box.height * 1.1))[1] - to_data.transform((0, 0))[1]
+            text.set_y(y + lift)
+        placed.append(text)
 
 
 def marker_area(force, f_max, largest):
@@ -399,7 +467,7 @@ def contact_map_figure(sweep, points, contacts, folder):
     top = max([sweep["meridian_max_m"]] + [c["meridian_m"] for c in contacts] + [b["to_m"] for b in sweep["bands"]])
     ax.set_xlim(-180, 180)
     ax.set_ylim(0, top)
-    right = draw_surface(ax, sweep, top)
+    right, labels = draw_surface(ax, sweep, top)
     ax.set_xticks(np.arange(-180, 181, 30))
     ax.set_xlabel("azimuth φ from +y toward +z (deg)")
     ax.set_ylabel("meridian distance from the heat-shield nose (m)")
@@ -422,6 +490,7 @@ def contact_map_figure(sweep, points, contacts, folder):
                 bbox=dict(boxstyle="round,pad=0.6", facecolor="white", edgecolor="0.5", alpha=0.9))
         ax.set_title(f"{title}\nno riser contact: 0 contact intervals, 0 zones hit, peak force 0 kN, "
                      f"total damage 0 J{failed}", fontsize=10)
+        place_labels(ax, labels)
         return save(fig, folder, "contact_map.png")
 
     force = np.array([c["peak_normal_N"] for c in contacts])
@@ -459,26 +528,33 @@ def contact_map_figure(sweep, points, contacts, folder):
         bar = fig.colorbar(plt.cm.ScalarMappable(norm=norm, cmap=DAMAGE_CMAP), ax=[ax, right], pad=0.06,
                            fraction=0.035, aspect=30)
         bar.set_label("riser damage of the contact interval (J)")
+        damage_ticks(bar, norm, isinstance(norm, LogNorm))
     # Force key: three round figures up to the largest force.
     keys = sorted({float(f"{f_max * k:.1g}") for k in (0.2, 0.5, 1.0)} - {0.0}) if force.max() > 0 else []
     force_handles = [ax.scatter([], [], s=float(marker_area(min(k, f_max), f_max, largest)), marker="o",
                                 facecolor="none", edgecolor="black", linewidth=0.8, label=fmt_force_unit(k))
                      for k in keys]
+    ncol = min(len(handles), 5)  # wider rows run off the figure
+    rows = -(-len(handles) // ncol)
     legend = ax.legend(handles=handles, title="riser (contact intervals)", fontsize=8, title_fontsize=8,
-                       loc="upper center", bbox_to_anchor=(0.5, -0.085), ncol=len(handles), frameon=False,
+                       loc="upper center", bbox_to_anchor=(0.5, -0.085), ncol=ncol, frameon=False,
                        columnspacing=1.6)
     ax.add_artist(legend)
     if force_handles:
-        ax.legend(handles=force_handles, title="peak normal force (marker area)", fontsize=8, title_fontsize=8,
-                  loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=len(force_handles), frameon=False,
+        ax.legend(handles=force_handles, title="peak normal force on the node (marker area)", fontsize=8, title_fontsize=8,
+                  loc="upper center", bbox_to_anchor=(0.5, -0.145 - 0.045 * rows), ncol=len(force_handles), frameon=False,
                   columnspacing=2.5, handletextpad=1.0, borderpad=0.6)
     zones_hit = sorted({c["zone"] for c in contacts})
-    cases_hit = len({(c["point"], c["case"]) for c in contacts})
-    ax.set_title(f"{title}\n{plural(len(contacts), 'contact interval')} in {cases_hit} of {n_cases} cases; "
+    # Two peaks with different meanings, each named (issue 17): a marker is one node's peak
+    # (contacts.csv peak_normal_N); runs.csv's peak_contact_force_N is one riser's load on one zone
+    # at once, its nodes summed, and can be the larger.
+    riser_peak = max((p["force"] for p in points.values() if not math.isnan(p["force"])), default=0.0)
+    ax.set_title(f"{title}\n{plural(len(contacts), 'contact interval')}: {contact_counts(points, contacts)}\n"
                  f"{plural(len(zones_hit), 'zone')} hit: {', '.join(z.replace('_', ' ') for z in zones_hit)}\n"
-                 f"peak normal force {fmt_force_unit(float(force.max()))}, total riser damage "
-                 f"{fmt_energy(float(damage.sum()))} J{failed}",
+                 f"peak normal force on one node {fmt_force_unit(float(force.max()))}, of one riser on one zone "
+                 f"{fmt_force_unit(riser_peak)}; total riser damage {fmt_energy(float(damage.sum()))} J{failed}",
                  fontsize=10)
+    place_labels(ax, labels)
     return save(fig, folder, "contact_map.png")
 
 # ---------------------------------------------------------------------------------------------- damage grid
@@ -541,6 +617,7 @@ def heat_map(ax, fig, xs, ys, damage, force, all_failed, some_failed, xname, yna
         mesh = ax.pcolormesh(xe, ye, np.where(positive, d, np.nan), cmap=DAMAGE_CMAP, norm=norm, **line)
         bar = fig.colorbar(mesh, ax=ax, pad=0.02, fraction=0.05)
         bar.set_label("worst riser damage of the point's cases (J)" + (", log scale" if logarithmic else ""))
+        damage_ticks(bar, norm, logarithmic)
     dx, dy = np.diff(xe), np.diff(ye)
     for j, i in zip(*np.nonzero(all_failed.T)):
         ax.add_patch(Rectangle((xe[i], ye[j]), dx[i], dy[j], facecolor=FAILED_COLOUR, edgecolor="0.3", hatch="xxx",
@@ -549,20 +626,23 @@ def heat_map(ax, fig, xs, ys, damage, force, all_failed, some_failed, xname, yna
         ax.plot(xe[i] + 0.82 * dx[i], ye[j] + 0.8 * dy[j], marker="x", color="black", markersize=5 if small else 3,
                 markeredgewidth=1.2, zorder=4)
     if small:
+        # A cell prints what colours it (the damage), and below it the peak contact force (issue 17).
         f = force.T
+        crowded = max(len(xs), len(ys)) > 10
         for j in range(len(ys)):
             for i in range(len(xs)):
                 if all_failed.T[j, i]:
                     continue
                 if np.isnan(f[j, i]) or f[j, i] <= 0:
-                    text, c = "–", "0.45"
-                else:
-                    text = fmt_force(f[j, i])
-                    c = "black"
-                    if positive[j, i]:
-                        r, g, b, _ = DAMAGE_CMAP(norm(d[j, i]))
-                        c = "white" if 0.299 * r + 0.587 * g + 0.114 * b < 0.5 else "black"
-                ax.text(xs[i], ys[j], text, ha="center", va="center", fontsize=7 if max(len(xs), len(ys)) > 10 else 8,
+                    ax.text(xs[i], ys[j], "–", ha="center", va="center", fontsize=8, color="0.45", zorder=5)
+                    continue
+                c = "black"
+                if positive[j, i]:
+                    r, g, b, _ = DAMAGE_CMAP(norm(d[j, i]))
+                    c = "white" if 0.299 * r + 0.587 * g + 0.114 * b < 0.5 else "black"
+                ax.text(xs[i], ys[j], fmt_energy_unit(d[j, i]) if ok[j, i] else "", ha="center", va="bottom",
+                        fontsize=7 if crowded else 8.5, fontweight="bold", color=c, zorder=5)
+                ax.text(xs[i], ys[j], fmt_force_unit(f[j, i]), ha="center", va="top", fontsize=6 if crowded else 7,
                         color=c, zorder=5)
         ax.set_xticks(xs)
         ax.set_yticks(ys)
@@ -621,7 +701,7 @@ def bar_chart(ax, xs, damage, force, all_failed, some_failed, xname):
     twin = ax.twinx()
     f = np.where(all_failed, np.nan, force) / 1e3
     twin.plot(xs, f, color="#1f4e9c", marker="o", markersize=4, linewidth=1.4, zorder=6)
-    twin.set_ylabel("peak contact force (kN)", color="#1f4e9c")
+    twin.set_ylabel("peak contact force of one riser on one zone (kN)", color="#1f4e9c")
     twin.tick_params(axis="y", colors="#1f4e9c")
     top = np.nanmax(f) if np.any(np.isfinite(f)) else 0
     twin.set_ylim(0, top * 1.15 if top > 0 else 1)
@@ -631,16 +711,14 @@ def bar_chart(ax, xs, damage, force, all_failed, some_failed, xname):
     return handles
 
 
-def damage_grid_figure(sweep, points, folder):
+def damage_grid_figure(sweep, points, contacts, folder):
     params = sweep["params"]
     n = len(params)
     keep = list(range(min(n, 2)))
     xs_ys, damage, force, all_failed, some_failed = reduce_grid(sweep, points, keep)
-    n_cases = sum(p["cases"] for p in points.values())
-    n_contact = sum(p["contact"] for p in points.values())
     n_failed = sum(p["failed"] for p in points.values())
     per_point = f" × {sweep['cases_per_point']:g} cases" if sweep["cases_per_point"] not in (None, 1) else ""
-    counts = (f"{len(points)} grid points{per_point}: {n_contact} of {n_cases} cases with riser contact"
+    counts = (f"{len(points)} grid points{per_point}: {contact_counts(points, contacts)}"
               + (f", {n_failed} failed numerically" if n_failed else ""))
     event = f" at {sweep['event']}" if sweep["event"] else ""
     if n == 1:
@@ -658,7 +736,8 @@ def damage_grid_figure(sweep, points, folder):
                                       params[0]["name"], params[1]["name"])
         if annotated:
             handles.append(Patch(facecolor="none", edgecolor="none",
-                                 label="cell text: peak contact force (kN); –: no contact"))
+                                 label="cell: worst riser damage (coloured), below it the peak contact force of one "
+                                       "riser on one zone; –: no contact"))
         if handles:
             ax.legend(handles=handles, fontsize=8, loc="upper left", bbox_to_anchor=(0.0, -0.12),
                       ncol=len(handles), frameon=False, handlelength=1.6)
@@ -692,7 +771,7 @@ def main():
         os.makedirs(os.path.join(folder, "plots"), exist_ok=True)
     except OSError as e:
         sys.exit(f"plot_stress: {os.path.join(folder, 'plots')}: cannot create: {e.strerror}")
-    written = [contact_map_figure(sweep, points, contacts, folder), damage_grid_figure(sweep, points, folder)]
+    written = [contact_map_figure(sweep, points, contacts, folder), damage_grid_figure(sweep, points, contacts, folder)]
     for path in written:
         print(path)
 

@@ -255,6 +255,59 @@ with open(os.path.join(bad, "stress.json"), "a") as f:
 refused(bad, "stress.json with trailing text", "stress.json:")
 refused(os.path.join(work, "no_such_folder"), "a folder that does not exist", "no such folder")
 
+# What the figures print, read from their artists (issue 17): the feature labels never overlap (two
+# "attach fittings" side by side once printed as "attach fittingsch fittings"; they become one, and a
+# label of another name in the way moves up), and a damage-grid cell prints the damage that colours
+# it, with the peak contact force below it.
+PROBE = r"""
+import sys
+sys.path.insert(0, sys.argv[1])
+import numpy as np
+import matplotlib.pyplot as plt
+import plot_stress as ps
+sweep = {"bands": [{"zone": "backshell", "from_m": 0.0, "to_m": 6.0}],
+         "features": [{"zone": "attach_fittings", "azimuth_deg": a, "meridian_m": 5.2, "half_width_deg": 3.0,
+                       "half_height_m": 0.08} for a in (-75.0, -105.0)]
+                     + [{"zone": "rcs_pitch", "azimuth_deg": -90.0, "meridian_m": 5.1, "half_width_deg": 4.0,
+                         "half_height_m": 0.1}]}
+fig, ax = plt.subplots(figsize=(11.5, 6.6))
+ax.set_xlim(-180, 180)
+ax.set_ylim(0, 6.4)
+right, labels = ps.draw_surface(ax, sweep, 6.4)
+ps.place_labels(ax, labels)
+texts = [t for t in ax.texts if t.get_text()]
+r = fig.canvas.get_renderer()
+boxes = [t.get_window_extent(r) for t in texts]
+overlaps = sum(boxes[i].overlaps(boxes[j]) for i in range(len(boxes)) for j in range(i))
+merged = [t for t in texts if t.get_text() == "attach fittings"]
+print("labels", len(texts), "overlaps", overlaps, "attach_x", round(merged[0].get_position()[0], 3) if merged else None)
+fig2, ax2 = plt.subplots()
+xs, ys = np.array([0.0, 1.0]), np.array([0.0, 1.0])
+damage = np.array([[92914.0, 0.0], [5890.0, np.nan]])
+force = np.array([[235637.0, 86200.0], [82500.0, np.nan]])
+no = np.zeros((2, 2), dtype=bool)
+ps.heat_map(ax2, fig2, xs, ys, damage, force, no, no, "alpha_deg", "q_dps")
+print("cells", "|".join(sorted(t.get_text() for t in ax2.texts if t.get_text())))
+"""
+tools = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools")
+probe = subprocess.run([python, "-c", PROBE, tools], capture_output=True, text=True, timeout=300)
+words = probe.stdout.split()
+labels_ok = probe.returncode == 0 and "overlaps" in words and words[words.index("overlaps") + 1] == "0" \
+    and words[words.index("labels") + 1] == "2" and words[words.index("attach_x") + 1] == "-90.0"
+if not labels_ok:
+    failures.append("feature labels")
+    print("FAIL: feature labels: " + (probe.stdout + probe.stderr)[-600:])
+else:
+    print("ok: two attach fittings side by side become one label over both, the rcs pitch label in the way "
+          "moves clear: " + probe.stdout.splitlines()[0])
+cells = next((l for l in probe.stdout.splitlines() if l.startswith("cells ")), "")
+want = "cells 0 J|236 kN|5.89 kJ|82.5 kN|86.2 kN|92.9 kJ|–"
+if cells != want:
+    failures.append("damage grid cells")
+    print(f"FAIL: damage grid cells print {cells!r}, want {want!r}: {probe.stderr[-400:]}")
+else:
+    print("ok: a damage-grid cell prints its damage (what colours it) and the peak force below: " + cells)
+
 if failures:
     print(f"{len(failures)} checks failed")
     sys.exit(1)
