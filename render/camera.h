@@ -3,6 +3,7 @@
 // frames), so any frame of a run can be rendered alone.
 #include <Eigen/Dense>
 #include <optional>
+#include <string_view>
 
 #include "core/vec.h"
 #include "snapshot/snapshot.h"
@@ -13,12 +14,32 @@ enum class CameraMode {
   kChase,  // behind the capsule's horizontal air-relative velocity and above it, capsule large in view
   kSide,   // from the south looking north (a fixed world direction), following the capsule's position
   kWide,   // frames the capsule and every attached canopy (their bounding sphere)
+  kCanopies,  // from below and beside the capsule, looking up its risers: the capsule near and large
+              // at the bottom of the view, the attached canopies above it (chase when none is out)
 };
+
+// The modes by their command-line names, in the order the help lists them.
+struct CameraModeName {
+  const char* name;
+  CameraMode mode;
+};
+inline constexpr CameraModeName kCameraModeNames[] = {
+    {"chase", CameraMode::kChase}, {"side", CameraMode::kSide}, {"wide", CameraMode::kWide},
+    {"canopies", CameraMode::kCanopies}};
+
+// The mode of a command-line name, or nothing.
+inline std::optional<CameraMode> cameraModeNamed(std::string_view name) {
+  for (const CameraModeName& m : kCameraModeNames) {
+    if (name == m.name) return m.mode;
+  }
+  return std::nullopt;
+}
 
 struct CameraSpec {
   CameraMode mode = CameraMode::kChase;
-  double fov_deg = 45;                  // vertical field of view
-  std::optional<double> distance_m;     // eye to target; default by mode (chase 22 m, side 60 m, wide: fitted)
+  double fov_deg = 45;                  // vertical field of view (canopies: the least, widened to fit)
+  std::optional<double> distance_m;     // eye to target; default by mode (chase 22 m, side 60 m, wide:
+                                        // fitted; canopies: eye to capsule, 19 m)
   std::optional<double> elevation_deg;  // eye above the target's horizontal plane; default by mode
 };
 
@@ -43,6 +64,10 @@ struct CameraPose {
 
 // Places the camera of `spec` for `snapshot` in a view of width/height `aspect`.
 CameraPose placeCamera(const Snapshot& snapshot, const CameraSpec& spec, double aspect);
+
+// The capsule's apparent diameter (its bounding sphere) as a fraction of the view's height; 0 when
+// it is behind the eye. The wide view of a main cluster shows it a few pixels tall (issue 17).
+double capsuleViewFraction(const Snapshot& snapshot, const CameraPose& pose);
 
 // The view matrix relative to the eye (the eye is the origin: world positions are given as
 // world - eye, which keeps float precision far from the world origin), and the projection (GL clip).

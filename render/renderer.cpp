@@ -4,6 +4,7 @@
 #include <GL/glext.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -127,6 +128,20 @@ void Renderer::beginFrame() {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
+namespace {
+
+// The inset's chase camera, closer than the chase view's 22 m: the capsule fills about half of it.
+constexpr double kInsetChaseDistance_m = 14;
+
+// Whether the view shows the capsule too small to read, and is large enough to hold an inset.
+bool showsSmallCapsule(const Snapshot& snapshot, const CameraPose& pose, int view_height_px) {
+  if (view_height_px < 200) return false;
+  const double f = capsuleViewFraction(snapshot, pose);
+  return f > 0 && f < kInsetBelowFraction;
+}
+
+}  // namespace
+
 void Renderer::drawView(const Snapshot& snapshot, const RunLabel& label, const CameraSpec& camera,
                         const Viewport& viewport, const ViewOptions& options) {
   // Clip the viewport to the frame; nothing to draw if it is empty.
@@ -146,6 +161,28 @@ void Renderer::drawView(const Snapshot& snapshot, const RunLabel& label, const C
   const CameraPose pose = placeCamera(snapshot, camera, static_cast<double>(w) / h);
   im.scene->draw(snapshot, pose, x0, gl_y, w, h, options.parts);
   if (options.hud) im.hud->draw(snapshot, label, w, h);
+  if (options.capsule_inset && showsSmallCapsule(snapshot, pose, h)) {
+    // The inset: 28 % of the view's height, below the HUD's dial and above its legend, in a light
+    // frame two pixels wide (a scissored clear), the chase camera inside.
+    const int ih = static_cast<int>(std::lround(0.28 * h));
+    const int iw = std::min(static_cast<int>(std::lround(0.30 * w)), static_cast<int>(std::lround(1.6 * ih)));
+    const int margin = std::max(2, static_cast<int>(std::lround(0.015 * h)));
+    const int ix = x0 + w - iw - margin, iy = y0 + static_cast<int>(std::lround(0.30 * h));
+    const int border = 2;
+    const int gl_iy = height() - (iy + ih);
+    glViewport(ix - border, gl_iy - border, iw + 2 * border, ih + 2 * border);
+    glScissor(ix - border, gl_iy - border, iw + 2 * border, ih + 2 * border);
+    glClearColor(0.92f, 0.92f, 0.92f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glClearColor(0, 0, 0, 1);
+    glViewport(ix, gl_iy, iw, ih);
+    glScissor(ix, gl_iy, iw, ih);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    CameraSpec chase;
+    chase.distance_m = kInsetChaseDistance_m;
+    const CameraPose close = placeCamera(snapshot, chase, static_cast<double>(iw) / ih);
+    im.scene->draw(snapshot, close, ix, gl_iy, iw, ih, options.parts);
+  }
   glDisable(GL_SCISSOR_TEST);
 }
 

@@ -26,7 +26,11 @@ namespace chutesim::render {
 struct ViewOptions {
   bool hud = true;
   SceneParts parts;
+  // A chase close-up of the capsule, framed at the view's right edge, when the camera shows it
+  // smaller than kInsetBelowFraction of the view's height (the wide view of a main cluster; issue 17).
+  bool capsule_inset = true;
 };
+inline constexpr double kInsetBelowFraction = 0.08;
 
 struct RendererAssets {
   std::string capsule_mesh_path;                  // e.g. <source>/assets/mesh/capsule.obj (required)

@@ -121,9 +121,7 @@ VideoReport renderVideo(const std::vector<RecordedRun>& runs, const VideoJob& jo
   assets.msaa_samples = job.msaa;
   render::Renderer renderer(job.width, job.height, assets);
   render::CameraSpec camera;
-  camera.mode = job.camera == "side" ? render::CameraMode::kSide
-                : job.camera == "wide" ? render::CameraMode::kWide
-                                       : render::CameraMode::kChase;
+  camera.mode = render::cameraModeNamed(job.camera).value_or(render::CameraMode::kChase);  // checked by the verb
   std::unique_ptr<render::VideoEncoder> video;
   if (!job.out.empty()) video = std::make_unique<render::VideoEncoder>(job.out, job.width, job.height, job.fps);
   if (!job.frames_dir.empty()) fs::create_directories(job.frames_dir);

@@ -36,7 +36,7 @@ struct VideoJob {
   std::string out;          // .mp4, or empty for PNG frames only
   std::string frames_dir;   // PNG per frame when not empty
   int width = 1280, height = 720, fps = 30;
-  std::string camera = "chase";   // chase, side, wide
+  std::string camera = "chase";   // chase, side, wide, canopies (render::kCameraModeNames)
   double start_s = -1, end_s = -1;  // negative: around the release (see renderVideo)
   std::string mesh_path, font_path;
   int msaa = 4;             // multisamples per pixel; 0 or 1: none (faster, jagged edges)

@@ -17,6 +17,7 @@
 #include "core/quoted_input.h"
 #include "mc/campaign.h"
 #include "mc/dispersion.h"
+#include "render/camera.h"
 #include "render/video_format.h"
 #include "scene/scenario_reader.h"
 
@@ -84,7 +85,7 @@ const VerbSpec kRenderVerb{
          {"height", "H", "frame height in pixels, even (default 720)"},
          {"fps", "F", "frames per second (default 30)"},
          {"msaa", "N", "antialiasing samples per pixel, 0 (none, about twice as fast) to 8 (default 4)"},
-         {"camera", "chase|side|wide", "chase follows the capsule, side is a fixed side view, wide shows the whole cluster (default chase)"},
+         {"camera", "chase|side|wide|canopies", "chase follows the capsule, side is a fixed side view, wide shows the whole cluster (with a close-up of the capsule when it is small), canopies looks up past the capsule at its canopies (default chase)"},
          {"start", "S", "first frame's time in s (default: 4 s before the window opens)"},
          {"end", "S", "last frame's time in s (default: 12 s after the release)"},
          forceOption(), quietOption()},
@@ -113,8 +114,8 @@ int verbRender(const Arguments& a) {
   job.fps = dimension(a, "fps", 30, 1, 240);
   job.msaa = dimension(a, "msaa", 4, 0, 8);
   job.camera = a.value("camera").value_or("chase");
-  if (job.camera != "chase" && job.camera != "side" && job.camera != "wide") {
-    throw UsageError{"--camera must be chase, side or wide, got '" + job.camera + "'"};
+  if (!render::cameraModeNamed(job.camera)) {
+    throw UsageError{"--camera must be chase, side, wide or canopies, got " + quotedInput(job.camera)};
   }
   job.start_s = seconds(a, "start");
   job.end_s = seconds(a, "end");
@@ -169,9 +170,12 @@ int verbRender(const Arguments& a) {
   const VideoReport r = renderVideo(runs, job);
   bar.finish();
   const double frames = static_cast<double>(r.frames);
-  std::cout << "render: " << r.frames << " frames of " << job.width << "x" << job.height << " at " << job.fps
-            << " fps, t = " << peopleNumber(r.start_s) << " to " << peopleNumber(r.end_s) << " s ("
-            << peopleNumber(std::round(frames / job.fps * 10) / 10) << " s of video)\n"
+  std::cout << "render: " << (r.frames == 1 ? "a still" : std::to_string(r.frames) + " frames") << " of " << job.width
+            << "x" << job.height
+            << (r.frames == 1 ? ", t = " + peopleNumber(r.start_s) + " s\n"
+                              : " at " + std::to_string(job.fps) + " fps, t = " + peopleNumber(r.start_s) + " to " +
+                                    peopleNumber(r.end_s) + " s (" + peopleNumber(std::round(frames / job.fps * 10) / 10) +
+                                    " s of video)\n")
             << "  drawing " << peopleNumber(std::round(frames / std::max(r.render_s, 1e-9) * 10) / 10) << " frames/s, "
             << "encoding " << peopleNumber(std::round(frames / std::max(r.encode_s, 1e-9) * 10) / 10) << " frames/s"
             << (job.frames_dir.empty() ? "" : ", PNG " + peopleNumber(std::round(frames / std::max(r.png_s, 1e-9) * 10) / 10) + " frames/s")

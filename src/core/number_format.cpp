@@ -35,6 +35,13 @@ std::string peopleNumber(double value) {
     const int magnitude = static_cast<int>(std::floor(std::log10(std::fabs(value))));
     const int decimals = magnitude >= 3 ? 0 : 3 - magnitude;
     std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
+    // "5.100" claims a precision the number never had: trailing zeros go, and a bare point.
+    std::string text = buf;
+    if (text.find('.') != std::string::npos) {
+      text.erase(text.find_last_not_of('0') + 1);
+      if (text.back() == '.') text.pop_back();
+    }
+    return text == "-0" ? "0" : text;
   }
   // "-0" reads as a sign error to a person.
   return std::string(buf) == "-0" ? "0" : buf;

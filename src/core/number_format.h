@@ -10,8 +10,8 @@ namespace chutesim {
 void appendNumber(std::string& out, double value);
 std::string formatNumber(double value);
 // A number for people to read (tables, messages), never for a file: a whole number as one ("2", not
-// "2.0000"), else four significant figures without an exponent ("165.2", "0.2947", "2438",
-// "0.000123"); NaN and infinities as formatNumber.
+// "2.0000"), else four significant figures at most, without an exponent or trailing zeros
+// ("165.2", "0.2947", "2438", "0.000123", "5.1" not "5.100"); NaN and infinities as formatNumber.
 std::string peopleNumber(double value);
 
 }  // namespace chutesim

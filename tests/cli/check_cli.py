@@ -216,7 +216,7 @@ check(complete(["chutesim", "st"]) == ["stress"], f"completes a verb: {complete(
 check(complete(["chutesim", "run", "--st"]) == ["--strategy"], f"completes an option: {complete(['chutesim', 'run', '--st'])}")
 check(complete(["chutesim", "run", "--sn"]) == ["--snapshots", "--snapshot-every"],
       f"offers every option of a shared start: {complete(['chutesim', 'run', '--sn'])}")
-check(complete(["chutesim", "render", "--camera", ""]) == ["chase", "side", "wide"],
+check(complete(["chutesim", "render", "--camera", ""]) == ["chase", "side", "wide", "canopies"],
       f"completes an option's choices: {complete(['chutesim', 'render', '--camera', ''])}")
 check(run("completion", "zsh").returncode == 2, "completion for an unknown shell is refused")
 

@@ -11,14 +11,19 @@ namespace chutesim::render::test {
 
 TEST_CASE("camera placement is a pure function of the snapshot") {
   const Snapshot s = testSnapshot();
-  for (const CameraMode mode : {CameraMode::kChase, CameraMode::kSide, CameraMode::kWide}) {
+  for (const CameraModeName& m : kCameraModeNames) {
+    CAPTURE(m.name);
+    CHECK(cameraModeNamed(m.name) == m.mode);
     CameraSpec spec;
-    spec.mode = mode;
+    spec.mode = m.mode;
     const CameraPose a = placeCamera(s, spec, 16.0 / 9.0), b = placeCamera(s, spec, 16.0 / 9.0);
     CHECK(a.eye_m == b.eye_m);
     CHECK(a.target_m == b.target_m);
-    CHECK(a.eye_m.z() > s.capsule_position_m.z() - 1e-9);  // never below the capsule by default
+    CHECK(a.fov_y_rad == b.fov_y_rad);
+    // Never below the capsule by default, but for the view that looks up its risers.
+    if (m.mode != CameraMode::kCanopies) CHECK(a.eye_m.z() > s.capsule_position_m.z() - 1e-9);
   }
+  CHECK_FALSE(cameraModeNamed("top"));
   // Chase: the capsule projects to the middle of the view, 22 m away; heat-shield-forward descent
   // gives a velocity straight down.
   const Viewport vp{0, 0, 1280, 720};
@@ -57,6 +62,47 @@ TEST_CASE("the wide camera frames the capsule and every attached canopy") {
     CHECK(px->y() > 0);
     CHECK(px->y() < 360);
   }
+}
+
+// The canopies view: the capsule near the bottom of the view, every attached canopy above it and
+// inside it (the field of view widened to fit, a main cluster included), the eye below the capsule;
+// with no canopy out, the chase view.
+TEST_CASE("the canopies camera looks up past the capsule at its canopies") {
+  CameraSpec spec;
+  spec.mode = CameraMode::kCanopies;
+  for (const Viewport vp : {Viewport{0, 0, 1280, 720}, Viewport{0, 0, 640, 720}}) {
+    for (const Snapshot& s : {testSnapshot(), mainClusterSnapshot()}) {
+      CAPTURE(vp.width);
+      CAPTURE(s.canopies.size());
+      const CameraPose pose = placeCamera(s, spec, vp.aspect());
+      CHECK(pose.eye_m.z() < s.capsule_position_m.z());
+      const auto capsule = projectToPixel(pose, vp, s.capsule_position_m);
+      REQUIRE(capsule);
+      CHECK(capsule->y() > 0.55 * vp.height);
+      CHECK(capsule->y() < vp.height);
+      CHECK(std::abs(capsule->x() - 0.5 * vp.width) < 0.05 * vp.width);
+      for (const CanopySnapshot& c : s.canopies) {
+        if (c.released) continue;
+        const CanopyPose cp = canopyPose(c, s);
+        if (!cp.visible) continue;
+        const auto px = projectToPixel(pose, vp, cp.boundCentre());
+        REQUIRE(px);
+        CHECK(px->y() < capsule->y());
+        CHECK(px->y() > 0);
+        CHECK(px->x() > 0);
+        CHECK(px->x() < vp.width);
+      }
+      CHECK(pose.fov_y_rad >= 45 * kDegToRad - 1e-12);
+      CHECK(pose.fov_y_rad <= 110 * kDegToRad + 1e-12);
+      // The capsule large in view: a quarter of the height or more at the default 19 m.
+      CHECK(capsuleViewFraction(s, pose) > 0.15);
+    }
+  }
+  Snapshot bare = testSnapshot();
+  bare.canopies.clear();
+  const CameraPose fallback = placeCamera(bare, spec, 16.0 / 9.0), chase = placeCamera(bare, CameraSpec{}, 16.0 / 9.0);
+  CHECK(fallback.eye_m == chase.eye_m);
+  CHECK(fallback.target_m == chase.target_m);
 }
 
 TEST_CASE("canopy pose: apex along the riser, reefed narrower and longer, bagged when packed") {

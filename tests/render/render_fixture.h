@@ -2,6 +2,7 @@
 // Shared by the render tests: a hand-made snapshot (capsule at 1000 m, heat shield forward into a
 // downward velocity, one drogue 30 m above on a taut riser), one renderer per test executable, and
 // tolerant image measurements (llvmpipe output is not bit-stable across CPUs).
+#include <cmath>
 #include <cstdlib>
 #include <optional>
 #include <string>
@@ -126,5 +127,57 @@ struct Box {
   int width() const { return x1 - x0 + 1; }
   int height() const { return y1 - y0 + 1; }
 };
+
+// Three mains on 50 m risers, one still reefed, a drogue cut away drifting off: for looking at.
+inline Snapshot mainClusterSnapshot() {
+  Snapshot s = testSnapshot();
+  s.phase = "main_inflation";
+  s.t_s = 171.2;
+  s.alpha_total_deg = 158;
+  s.airspeed_mps = 25;
+  s.canopies.clear();
+  s.risers.clear();
+  const Vec3 apex = s.capsule_position_m + Vec3(0, 0, 2.2);
+  for (int i = 0; i < 3; ++i) {
+    const double az = 2.0 * kPi * i / 3.0 + 0.4;
+    CanopySnapshot c;
+    c.label = "main_" + std::to_string(i + 1);
+    c.kind = CanopyKind::kMain;
+    c.present = true;
+    c.position_m = apex + 50.0 * Vec3(0.22 * std::cos(az), 0.22 * std::sin(az), 0.975).normalized();
+    c.air_velocity_mps = Vec3(0, 0, -25);
+    c.full_diameter_m = 30;
+    c.diameter_m = i == 2 ? 11 : 30;
+    c.reefed = i == 2;
+    c.inflation = i == 2 ? 0.4 : 1.0;
+    s.canopies.push_back(c);
+    RiserSnapshot r;
+    r.label = c.label;
+    r.active = true;
+    r.end_a_m = apex;
+    r.end_b_m = c.position_m;
+    r.rest_length_m = 49.5;
+    r.taut = true;
+    r.tension_N = i == 2 ? 30e3 : 95e3;
+    s.risers.push_back(r);
+  }
+  CanopySnapshot d;
+  d.label = "drogue_1";
+  d.present = true;
+  d.released = true;
+  d.position_m = s.capsule_position_m + Vec3(40, 25, 60);
+  d.air_velocity_mps = Vec3(5, 0, -20);
+  d.diameter_m = 4;
+  d.full_diameter_m = 7;
+  s.canopies.push_back(d);
+  CanopySnapshot pilot;
+  pilot.label = "pilot_1";
+  pilot.kind = CanopyKind::kMainPilot;
+  pilot.present = true;
+  pilot.position_m = s.capsule_position_m + Vec3(0, 8, 30);
+  pilot.air_velocity_mps = Vec3(0, 0, -25);
+  s.canopies.push_back(pilot);  // diameter 0: still bagged
+  return s;
+}
 
 }  // namespace chutesim::render::test

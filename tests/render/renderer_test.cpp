@@ -250,63 +250,7 @@ TEST_CASE("missing assets are errors naming the file") {
   CHECK_THROWS_AS(Renderer(0, 36, testAssets()), std::runtime_error);
 }
 
-}  // namespace chutesim::render::test
-
-namespace chutesim::render::test {
-
-// Three mains on 50 m risers, one still reefed, a drogue cut away drifting off: for looking at.
-Snapshot mainClusterSnapshot() {
-  Snapshot s = testSnapshot();
-  s.phase = "main_inflation";
-  s.t_s = 171.2;
-  s.alpha_total_deg = 158;
-  s.airspeed_mps = 25;
-  s.canopies.clear();
-  s.risers.clear();
-  const Vec3 apex = s.capsule_position_m + Vec3(0, 0, 2.2);
-  for (int i = 0; i < 3; ++i) {
-    const double az = 2.0 * kPi * i / 3.0 + 0.4;
-    CanopySnapshot c;
-    c.label = "main_" + std::to_string(i + 1);
-    c.kind = CanopyKind::kMain;
-    c.present = true;
-    c.position_m = apex + 50.0 * Vec3(0.22 * std::cos(az), 0.22 * std::sin(az), 0.975).normalized();
-    c.air_velocity_mps = Vec3(0, 0, -25);
-    c.full_diameter_m = 30;
-    c.diameter_m = i == 2 ? 11 : 30;
-    c.reefed = i == 2;
-    c.inflation = i == 2 ? 0.4 : 1.0;
-    s.canopies.push_back(c);
-    RiserSnapshot r;
-    r.label = c.label;
-    r.active = true;
-    r.end_a_m = apex;
-    r.end_b_m = c.position_m;
-    r.rest_length_m = 49.5;
-    r.taut = true;
-    r.tension_N = i == 2 ? 30e3 : 95e3;
-    s.risers.push_back(r);
-  }
-  CanopySnapshot d;
-  d.label = "drogue_1";
-  d.present = true;
-  d.released = true;
-  d.position_m = s.capsule_position_m + Vec3(40, 25, 60);
-  d.air_velocity_mps = Vec3(5, 0, -20);
-  d.diameter_m = 4;
-  d.full_diameter_m = 7;
-  s.canopies.push_back(d);
-  CanopySnapshot pilot;
-  pilot.label = "pilot_1";
-  pilot.kind = CanopyKind::kMainPilot;
-  pilot.present = true;
-  pilot.position_m = s.capsule_position_m + Vec3(0, 8, 30);
-  pilot.air_velocity_mps = Vec3(0, 0, -25);
-  s.canopies.push_back(pilot);  // diameter 0: still bagged
-  return s;
-}
-
-// Every camera frames every shot its own way: the three modes give three different images of each
+// Every camera frames every shot its own way: the four modes give four different images of each
 // shot, and none is the bare background. With $CHUTESIM_RENDER_TEST_OUT set the frames are also
 // written there at 1280x720, as a gallery to look at (`test_render -tc="*camera modes*"`).
 TEST_CASE("camera modes frame each shot differently; a gallery on request") {
@@ -316,7 +260,8 @@ TEST_CASE("camera modes frame each shot differently; a gallery on request") {
   const std::pair<const char*, Snapshot> shots[] = {
       {"drogue", testSnapshot()}, {"apex_forward", apexForwardSnapshot()}, {"mains", mainClusterSnapshot()}};
   const std::pair<const char*, CameraMode> modes[] = {
-      {"chase", CameraMode::kChase}, {"side", CameraMode::kSide}, {"wide", CameraMode::kWide}};
+      {"chase", CameraMode::kChase}, {"side", CameraMode::kSide}, {"wide", CameraMode::kWide},
+      {"canopies", CameraMode::kCanopies}};
   const Snapshot empty = testSnapshot();
   r.beginFrame();
   r.drawView(empty, testLabel(), CameraSpec{}, r.fullFrame(), ViewOptions{.hud = false, .parts = {.capsule = false, .canopies = false, .risers = false}});
@@ -344,6 +289,50 @@ TEST_CASE("camera modes frame each shot differently; a gallery on request") {
   r.drawView(mainClusterSnapshot(), testLabel(), wide, r.half(0));
   r.drawView(apexForwardSnapshot(), testLabel(), CameraSpec{}, r.half(1));
   writePng(r.endFrame(), std::string(env) + "/gallery_side_by_side.png");
+}
+
+// The wide view of a main cluster shows the capsule a few pixels tall: a chase close-up of it is
+// drawn at the view's right edge, inside a light frame, and nothing else of the view changes.
+TEST_CASE("a capsule too small to read gets a close-up inset") {
+  Renderer& r = sharedRenderer(640, 360);
+  CameraSpec wide;
+  wide.mode = CameraMode::kWide;
+  const Snapshot mains = mainClusterSnapshot();
+  REQUIRE(capsuleViewFraction(mains, Renderer::cameraFor(mains, wide, r.fullFrame())) < kInsetBelowFraction);
+  r.beginFrame();
+  ViewOptions without;
+  without.capsule_inset = false;
+  r.drawView(mains, testLabel(), wide, r.fullFrame(), without);
+  const std::vector<std::uint8_t> bare = r.endFrame().rgba;
+  r.beginFrame();
+  r.drawView(mains, testLabel(), wide, r.fullFrame());
+  const Image& inset = r.endFrame();
+  if (const char* dir = std::getenv("CHUTESIM_RENDER_TEST_OUT")) writePng(inset, std::string(dir) + "/inset.png");
+  // The inset's box: 28 % of the height from 30 % down, at most 30 % of the width, at the right.
+  const int ih = 101, iw = 162, margin = 5, ix = 640 - iw - margin, iy = 108;
+  long changed_in = 0, changed_out = 0, frame_light = 0, capsule_grey = 0;
+  for (int y = 0; y < 360; ++y) {
+    for (int x = 0; x < 640; ++x) {
+      const std::size_t i = (static_cast<std::size_t>(y) * 640 + x) * 4;
+      const bool differs = inset.rgba[i] != bare[i] || inset.rgba[i + 1] != bare[i + 1] || inset.rgba[i + 2] != bare[i + 2];
+      const bool in_box = x >= ix - 2 && x < ix + iw + 2 && y >= iy - 2 && y < iy + ih + 2;
+      (in_box ? changed_in : changed_out) += differs;
+      const bool on_frame = in_box && (x < ix || x >= ix + iw || y < iy || y >= iy + ih);
+      frame_light += on_frame && inset.rgba[i] > 220 && inset.rgba[i + 1] > 220 && inset.rgba[i + 2] > 220;
+      // The capsule's grey sides, large in the close-up (the bare wide view has almost none there).
+      const int lo = std::min({inset.rgba[i], inset.rgba[i + 1], inset.rgba[i + 2]});
+      const int hi = std::max({inset.rgba[i], inset.rgba[i + 1], inset.rgba[i + 2]});
+      capsule_grey += in_box && !on_frame && hi - lo < 18 && lo > 90;
+    }
+  }
+  INFO("changed inside the inset " << changed_in << ", outside " << changed_out << ", light frame " << frame_light
+                                   << ", capsule grey " << capsule_grey);
+  CHECK(changed_out == 0);
+  CHECK(changed_in > iw * ih / 2);
+  CHECK(frame_light >= 2 * (iw + ih) * 2 * 9 / 10);  // the 2-px frame, all but its antialiased corners
+  CHECK(capsule_grey > 300);
+  // A capsule large in view (the chase camera) gets none.
+  CHECK(capsuleViewFraction(mains, Renderer::cameraFor(mains, CameraSpec{}, r.fullFrame())) > 0.3);
 }
 
 }  // namespace chutesim::render::test
