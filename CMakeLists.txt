@@ -11,7 +11,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-# Determinism contract (see README): no -march=native, no fast-math, no FMA contraction,
+# Determinism contract (see docs/verification.md): no -march=native, no fast-math, no FMA contraction,
 # so the same case gives the same bits on any x86-64 machine.
 # No path of this machine in any binary: __FILE__ and the debug information name the sources from
 # the project's root (an installed binary holds neither the source nor the build tree; issue 16).

@@ -112,5 +112,15 @@ add_test(NAME first_hour
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_first_hour.py $<TARGET_FILE:chutesim>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/first_hour_work)
 
+# The README's ten-minute tour run as written, its quick start, pictures and links (issue 17):
+# `ctest -L tour`. The Release suite's only: it flies a campaign, a sweep and a video, at length
+# under the sanitizers, and every path it takes is in the suites both builds run.
+if(NOT CHUTESIM_SANITIZE)
+  add_test(NAME readme_tour
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_readme.py $<TARGET_FILE:chutesim>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readme_work)
+  set_tests_properties(readme_tour PROPERTIES LABELS tour)
+endif()
+
 # The module graph on every #include (docs/architecture.md): header-only edges the link cannot see.
 add_test(NAME module_graph COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_module_graph.py ${PROJECT_SOURCE_DIR})

@@ -29,7 +29,7 @@ import sys
 
 # ---- geometry (structural frame, origin at the heat-shield nose, +x toward the apex) ----
 CG_X_M = 1.10  # estimate: nominal CG station
-CG_Z_M = 0.15  # estimate: CG offset that, with the on-axis MRP, trims the capsule at 165 deg (see README)
+CG_Z_M = 0.15  # estimate: CG offset that, with the on-axis MRP, trims the capsule at 165 deg (see assets/aero/README.md)
 MRP_M = (1.00, 0.0, 0.0)  # estimate: moment reference point on the symmetry axis
 # CG_Y_M (the offset that gives the 0.295 deg trim sideslip) is solved below, see solve_cg_y().
 REF_AREA_M2 = 19.87  # public: pi D^2 / 4 with D = 5.03 m (vehicle.md)
@@ -47,7 +47,7 @@ DAMPING_STEP_DEG = 1.0
 CM_ALPHA_TRIM_DEG = 165.0  # paper II.A: trim angle of attack
 CM_ALPHA_PER_RAD = -0.111  # paper II.A: slope at trim
 CN_BETA_TRIM_DEG = 0.295  # paper II.A: trim sideslip
-CN_BETA_PER_RAD = -0.107  # paper II.A: slope at trim; the slope of C at 180 deg (see README)
+CN_BETA_PER_RAD = -0.107  # paper II.A: slope at trim; the slope of C at 180 deg (see assets/aero/README.md)
 LIMIT_LOW_DEG, LIMIT_HIGH_DEG = 100.0, 260.0  # paper III.A: static stability limits
 APEX_TRIM_DEG = 20.0  # vehicle.md: stable apex-forward trim near 20 deg
 
@@ -155,7 +155,7 @@ def cm_knots(alpha_unstable_deg):
         (lin_lo, -s_trim * 15.0, s_trim),  # linear region 150..172.5 deg through the trim (paper II.A)
         (CM_ALPHA_TRIM_DEG, 0.0, s_trim),
         (lin_hi, s_trim * LIN_HALF_DEG, s_trim),
-        # Linear over the last table cell with slope Cn_beta: the yaw cut's trim cell (README).
+        # Linear over the last table cell with slope Cn_beta: the yaw cut's trim cell (assets/aero/README.md).
         (180.0 - ALPHA_STEP_DEG, y180 - s_beta * ALPHA_STEP_DEG, s_beta),
         (180.0, y180, s_beta),
     )
@@ -305,7 +305,7 @@ def build(alpha_unstable_deg, cg_y):
 
 def solve_unstable():
     """Places the designed low-side zero so that the realised zeros near 100 and 260 deg are off their
-    targets by the same amount at MACH_REF: the CG z offset shifts the high-side one (README)."""
+    targets by the same amount at MACH_REF: the CG z offset shifts the high-side one (assets/aero/README.md)."""
     alpha_u = LIMIT_LOW_DEG
     for _ in range(30):
         _, arows, _ = build(alpha_u, 0.0)
@@ -327,7 +327,7 @@ def solve_cg_y(arows, brows):
         xs, ys = realised_yaw(brows, arows, MACH_REF, cg_y)
         return interp(xs, ys, CN_BETA_TRIM_DEG)
     c0, c1 = cn_at_trim(0.0), cn_at_trim(0.01)
-    return round(-c0 * 0.01 / (c1 - c0), 6)  # to the micrometre, written exactly in README and scene
+    return round(-c0 * 0.01 / (c1 - c0), 6)  # to the micrometre, written exactly in assets/aero/README.md and the scene
 
 
 def cmq(alpha_total_deg):

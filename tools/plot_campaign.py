@@ -402,7 +402,7 @@ def aoa_history_figure(series_by_strategy, folder, who):
 
 
 def ci(interval):
-    return f"[{interval[0]:.4f}, {interval[1]:.4f}]"
+    return f"{interval[0]:.2f}-{interval[1]:.2f} %"
 
 
 def fmt(value, digits=2):
@@ -411,13 +411,13 @@ def fmt(value, digits=2):
 
 
 def summary_table(summary):
-    lines = ["| strategy | N | failed | below 90 deg | 95 % CI (Clopper-Pearson) | p0.135 | p1 | p5 | p50 "
+    lines = ["| strategy | N | failed | below 90 deg | 95 % interval (Clopper-Pearson) | p0.135 | p1 | p5 | p50 "
              "| alpha at bag (deg) | beta at bag (deg) |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for s in summary["strategies"]:
-        p = s["min_alpha_total_pct_deg"]
+        p = s["min_alpha_total_percentiles_deg"]
         a, b = s["alpha_at_bag_extraction_deg"], s["beta_at_bag_extraction_deg"]
-        lines.append(f"| {s['strategy']} | {s['n']} | {s['failed']} | {s['below_90_deg']} | {ci(s['below_90_ci95'])} "
+        lines.append(f"| {s['strategy']} | {s['n']} | {s['failed']} | {s['apex_forward_cases']} | {ci(s['apex_forward_ci95_pct'])} "
                      f"| {p['0.135']:.1f} | {p['1']:.1f} | {p['5']:.1f} | {p['50']:.1f} "
                      f"| {a['mean']:.1f} ± {a['std']:.1f} | {b['mean']:.1f} ± {b['std']:.1f} |")
     landing = [s for s in summary["strategies"] if "landing" in s]

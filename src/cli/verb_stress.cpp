@@ -87,8 +87,9 @@ int verbStress(const Arguments& a) {
   }
   bar.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cout << "chutesim stress: " << a.positional()[0] << "  " << report.points << " grid points x " << o.cases_per_point
-            << " cases at " << o.event << "; " << report.runs_written << " runs flown, " << report.runs_resumed
+  std::cout << "chutesim stress: " << a.positional()[0] << "  " << report.points << " grid point"
+            << (report.points == 1 ? "" : "s") << " x " << o.cases_per_point << (o.cases_per_point == 1 ? " case" : " cases")
+            << " at " << o.event << "; " << report.runs_written << " runs flown, " << report.runs_resumed
             << " resumed, " << report.failures << " failed\n";
   char line[200];
   std::snprintf(line, sizeof line, "  %.1f s wall on %d threads, %.2f runs/s, %.2f us per physics step per thread\n", wall,

@@ -181,9 +181,9 @@ std::string summaryJson(const CampaignSummary& s) {
   for (size_t i = 0; i < s.strategies.size(); ++i) {
     const StrategySummary& t = s.strategies[i];
     j += "    {\"strategy\": \"" + t.strategy + "\", \"n\": " + std::to_string(t.n) + ", \"failed\": " +
-         std::to_string(t.failed) + ", \"below_90_deg\": " + std::to_string(t.below_90) +
-         ", \"below_90_ci95\": [" + jsonNumber(t.below_90_ci.lo) + ", " + jsonNumber(t.below_90_ci.hi) + "]" +
-         ", \"min_alpha_total_pct_deg\": {\"0.135\": " + jsonNumber(t.p0135) + ", \"1\": " + jsonNumber(t.p1) + ", \"5\": " +
+         std::to_string(t.failed) + ", \"apex_forward_cases\": " + std::to_string(t.below_90) +
+         ", \"apex_forward_ci95_pct\": [" + jsonNumber(100 * t.below_90_ci.lo) + ", " + jsonNumber(100 * t.below_90_ci.hi) +
+         "]" + ", \"min_alpha_total_percentiles_deg\": {\"0.135\": " + jsonNumber(t.p0135) + ", \"1\": " + jsonNumber(t.p1) + ", \"5\": " +
          jsonNumber(t.p5) + ", \"50\": " + jsonNumber(t.p50) + "}" + ", \"alpha_at_bag_extraction_deg\": {\"mean\": " +
          jsonNumber(t.alpha_bag.mean) + ", \"std\": " + jsonNumber(t.alpha_bag.stddev) + "}" +
          ", \"beta_at_bag_extraction_deg\": {\"mean\": " + jsonNumber(t.beta_bag.mean) +

@@ -1,5 +1,5 @@
 // scenarioGrammarMarkdown(): the scene reference generated from the grammar table, so that the
-// README cannot drift from what the reader accepts.
+// scene README (scenes/README.md) cannot drift from what the reader accepts.
 #include <sstream>
 
 #include "scene/grammar.h"

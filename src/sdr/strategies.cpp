@@ -91,7 +91,7 @@ Decision ModifiedStrategy::step(const NavState& nav) {
     m_pitch.add(nav.q_radps);
     d.telemetry.rss_condition = m_rss.holds(m_params.trigger_pct);
     // REQ-MOD-3: the pitch rate near its zero crossing (|pct| within the band), moving the way
-    // `direction` says (README: decreasing selects the high-alpha zero-rate point).
+    // `direction` says (src/sdr/README.md: decreasing selects the high-alpha zero-rate point).
     const double pitch_pct = pitchPercent(m_pitch);
     const bool moving_right_way = m_params.direction == PitchDirection::kDecreasing ? m_pitch.decreasing()
                                                                                     : m_pitch.increasing();

@@ -26,7 +26,7 @@ void CsvTimeseriesWriter::row(const std::vector<double>& values, std::string_vie
       m_line += phase;
       m_line += ',';
     }
-    // NaN: no value at this row (telemetry not yet computed): an empty cell (README).
+    // NaN: no value at this row (telemetry not yet computed): an empty cell (docs/command-line.md).
     if (!std::isnan(values[i])) appendNumber(m_line, values[i]);
     m_line += i + 1 < values.size() ? ',' : '\n';
   }

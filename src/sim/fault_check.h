@@ -1,7 +1,7 @@
 #pragma once
 // The numerical fault check after every physics step (MuJoCo's mj_checkPos idea): every body's
 // state must be finite and nothing absurd. A fault ends the case as numeric_fault with a
-// diagnostic naming what, when and which body (README, hardening).
+// diagnostic naming what, when and which body (docs/hardening.md).
 #include <optional>
 
 namespace chutesim {

@@ -189,7 +189,11 @@ void printSummaryTable(const CaseResult& r, const Model& m, std::ostream& out) {
     }
   }
   for (const RiserPeak& p : r.peak_tension) {
-    std::snprintf(line, sizeof line, "  peak tension %-21s %12.1f N at %.3f s\n", p.name.c_str(), p.tension_N, p.time_s);
+    if (p.tension_N > 0) {
+      std::snprintf(line, sizeof line, "  peak tension %-21s %12.1f N at %.3f s\n", p.name.c_str(), p.tension_N, p.time_s);
+    } else {  // a failed or undeployed canopy: "0.0 N at 0.000 s" would read as a load at t = 0
+      std::snprintf(line, sizeof line, "  peak tension %-21s %12s\n", p.name.c_str(), "never loaded");
+    }
     out << line;
     if (p.snatch.time_s >= 0) {
       std::snprintf(line, sizeof line, "    snatch %27.1f N at %.3f s, opening at %.1f m/s\n", p.snatch.tension_N,

@@ -120,7 +120,7 @@ TEST_CASE("capsule aero: trim angle of attack 165 deg and Cm_alpha -0.111/rad at
     CHECK(std::abs(trim_deg - 165.0) < 0.1);
     // Paper II.A gives -0.111 to three significant figures: +/- 0.5 % covers its rounding (0.45 %).
     // The design is linear over 150-172.5 deg, so the +/- 1 deg central difference adds no curvature
-    // error, and the Mach correction of the MRP table holds the CG curve fixed there (README).
+    // error, and the Mach correction of the MRP table holds the CG curve fixed there (assets/aero/README.md).
     CHECK(nearRel(slopePerRad(cm, trim_deg * kDegToRad), -0.111, 0.005));
   }
 }
@@ -138,7 +138,7 @@ TEST_CASE("capsule aero: trim sideslip 0.295 deg and Cn_beta near -0.107/rad") {
   CHECK(std::abs(trim_ref - 0.295) < 0.0005);
   CHECK(nearRel(slope_ref, -0.107, 0.005));
   // Elsewhere the trim sideslip is CG y offset x CA(180 deg, M) / Cn_beta(M): CA rises with Mach as
-  // 1 + 0.25 M^2 (README), a documented model difference from the paper, which neglects Mach. Over the
+  // 1 + 0.25 M^2 (assets/aero/README.md), a documented model difference from the paper, which neglects Mach. Over the
   // paper's 0.1..0.3 both move by under 1 % (generator: 0.2938 / 0.2963 deg, -0.1064 / -0.1076 /rad).
   for (double mach : {0.1, 0.3}) {
     CAPTURE(mach);
@@ -162,7 +162,7 @@ TEST_CASE("capsule aero: static stability limits 100 and 260 deg, stable apex-fo
     const std::vector<Zero> zeros = cmZeros(mach);
     REQUIRE(zeros.size() == 4);
     // vehicle.md: "about 20 deg", "about 100 / 260 deg" (paper III.A); +/- 3 deg reads "about" as the
-    // paper's figure resolution. The CG z offset splits the two unstable zeros (README): the generator
+    // paper's figure resolution. The CG z offset splits the two unstable zeros (assets/aero/README.md): the generator
     // centres them at 101.6 / 261.6 deg (262.0 at Mach 0.9); the apex trim is the 20 deg knot.
     CHECK(std::abs(zeros[0].angle_deg - 20.0) < 3.0);
     CHECK(zeros[0].slope_per_rad < 0.0);  // stable: the apex-forward trim that makes flipping dangerous

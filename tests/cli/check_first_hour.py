@@ -155,6 +155,58 @@ with open(files["cases.csv"]) as f:
 check(140 < float(row["initial.alpha_deg"]) < 190 and "initial.alpha" not in row,
       f"cases.csv writes a dispersed angle in degrees: initial.alpha_deg = {row.get('initial.alpha_deg')}")
 
+# The same for every number of the JSON files: its key, or the key of an object holding it, ends in
+# its unit ("peak_riser_tension_N": {"drogue_1": ...}, "min_alpha_total_percentiles_deg": {"1": ...}),
+# or it is a count, an index, a seed, a factor or a probability, by name. The campaign's interval is
+# in percent (apex_forward_ci95_pct), never a fraction beside a count.
+JSON_UNITS = UNITS + ("hz", "N_per_m")
+JSON_PLAIN = {"cases", "n", "failed", "seed", "steps", "sdr_frames", "sdr_invalid_frames", "apex_forward_cases",
+              "only_a_apex_forward", "only_b_apex_forward", "p_exact", "load_factor", "stage", "cases_per_point",
+              "riser_contact", "landed", "values", "count"}
+
+
+def json_numbers(node, path=()):
+    if isinstance(node, dict):
+        for k, v in node.items():
+            yield from json_numbers(v, path + (k,))
+    elif isinstance(node, list):
+        for v in node:
+            yield from json_numbers(v, path + ("[]",))
+    elif isinstance(node, (int, float)) and not isinstance(node, bool):
+        yield path
+
+
+def unit_of(path):
+    for key in reversed(path):
+        if key.rpartition("_")[2] in JSON_UNITS:
+            return key.rpartition("_")[2]
+    return None
+
+
+import json  # noqa: E402
+json_files = {"run summary.json": os.path.join(work, "units_run", "summary.json"),
+              "campaign summary.json": os.path.join(work, "units_mc", "summary.json"),
+              "campaign.json": os.path.join(work, "units_mc", "campaign.json"),
+              "stress.json": os.path.join(work, "units_stress", "stress.json")}
+for name, path in json_files.items():
+    if not os.path.exists(path):
+        check(False, name + " written")
+        continue
+    with open(path) as f:
+        doc = json.load(f)
+    paths = {p for p in json_numbers(doc)}
+    keys = {p: [k for k in p if k != "[]"] for p in paths}  # a list's numbers are named by the list's key
+    bare = sorted(".".join(p) for p in paths if unit_of(p) is None and keys[p][-1] not in JSON_PLAIN
+                  and not (len(keys[p]) > 1 and keys[p][-2] == "contact_zones"))
+    radians = sorted(".".join(p) for p in paths if any(k.endswith(("_rad", "_radps")) for k in p))
+    check(len(paths) > 2 and not bare and not radians,
+          f"{name}: every number carries its unit ({len(paths)} numbers; without one: {bare[:6]}; in radians: {radians})")
+with open(json_files["campaign summary.json"]) as f:
+    strategy = json.load(f)["strategies"][0]
+lo, hi = strategy.get("apex_forward_ci95_pct", [None, None])
+check(lo is not None and 0 <= lo <= hi <= 100 and hi > 1 and "below_90_ci95" not in strategy,
+      f"the campaign's 95 % interval is in percent: {strategy.get('apex_forward_ci95_pct')}")
+
 # plot RUN_DIR: one run's figures and report, for a nominal and an apex-forward run.
 apex = os.path.join(source, "scenes", "stress", "apex_forward_bag_extraction.xml")
 r = run("run", apex, "--out", "apex_run")

@@ -236,7 +236,9 @@ check(r.returncode == 0 and "report.md" not in left and "plots" not in left and 
 r = run([*sweep, "--out", sweep_ok])
 check(r.returncode == 2 and "already holds outputs" in r.stderr, f"stress into a sweep's folder is refused: {r.stderr.strip()[:120]}")
 r = run(["merge", *shards, "--out", shards[0], "--cases", "6"])
-check(r.returncode == 2 and "already holds outputs" in r.stderr, f"merge into a shard's folder is refused: {r.stderr.strip()[:120]}")
+check(r.returncode == 2 and "is one of the shards" in r.stderr, f"merge into a shard's folder is refused: {r.stderr.strip()[:120]}")
+r = run(["merge", *shards, "--out", done_mc, "--cases", "6"])
+check(r.returncode == 2 and "already holds outputs" in r.stderr, f"merge into a used folder is refused: {r.stderr.strip()[:120]}")
 
 # --- names read from a folder never become paths: a crafted campaign.json or cases.csv strategy is
 # refused by plot, merge and --resume, and the plot script checks again.

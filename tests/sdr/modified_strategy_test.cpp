@@ -115,7 +115,7 @@ TEST_CASE("REQ-MOD-3: the pitch direction parameter selects the other zero-rate 
   inc.direction = PitchDirection::kIncreasing;
   ModifiedStrategy s_inc(inc);
   ModifiedStrategy s_dec;  // the default
-  CHECK(ModifiedParams{}.direction == PitchDirection::kDecreasing);  // README derivation
+  CHECK(ModifiedParams{}.direction == PitchDirection::kDecreasing);  // src/sdr/README.md derivation
   const Run r_dec = runUntilRelease(s_dec, 2000, make);
   const Run r_inc = runUntilRelease(s_inc, 2000, make);
   const double t_high = (5.0 * kPi - std::asin(0.35)) / omega;

@@ -1,4 +1,4 @@
-// Determinism contract (README): the same scene and seed give a byte-identical timeseries.csv.
+// Determinism contract (docs/verification.md): the same scene and seed give a byte-identical timeseries.csv.
 #include <doctest/doctest.h>
 
 #include <string>

@@ -57,7 +57,7 @@ TEST_CASE("opening loads: at infinite mass every stage pulls its opening-load fa
   s.sequence.window.open_min_time_s = 25.0;  // the drogue's three stages first
   // A near-rigid tether, as in a wind tunnel's load cell: Cx is defined at infinite mass on a rigid
   // riser. The shipped risers stretch 8-150 m under these loads and soak up part of the overshoot
-  // (the finite-stiffness reduction that the shipped scenes show, README's load table).
+  // (the finite-stiffness reduction that the shipped scenes show, docs/model.md's load table).
   for (ParachuteSpec& p : s.parachutes) {
     p.riser.stiffness_Npm *= 100.0;
     p.riser.damping_Nspm *= 30.0;  // damping ratio 2.5: the pack is caught without a rebound

@@ -45,7 +45,7 @@ TEST_CASE("sequence: drogue failure releases at window open and flies the mains 
   REQUIRE(r.main_inflation_start_s > r.bag_extraction_time_s);
   // Under one drogue the capsule falls faster (68 against 55 m/s) and the main lines pay out sooner
   // than in the nominal case the bridle is calibrated on (test below); with no line-stripping drag in
-  // the model (README, limitations) the free flight is shorter, but must stay of the paper's order.
+  // the model (docs/limitations.md) the free flight is shorter, but must stay of the paper's order.
   MESSAGE("free flight " << r.free_flight_s << " s, min total AoA " << r.min_alpha_total_deg << " deg");
   CHECK(r.free_flight_s > 2.2);
   CHECK(r.free_flight_s < 3.4);

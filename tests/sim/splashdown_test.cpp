@@ -23,7 +23,7 @@ class RowSink : public TimeseriesSink {
  public:
   std::vector<Row> rows;
   void columns(const std::vector<std::string>& names) override {
-    // The leading columns, in the order the README documents them.
+    // The leading columns, in the order docs/command-line.md documents them.
     const std::vector<std::string> want = {"t_s", "alt_m", "x_m", "y_m", "vx_mps", "vy_mps", "vz_mps"};
     REQUIRE(names.size() >= want.size());
     for (size_t i = 0; i < want.size(); ++i) REQUIRE(names[i] == want[i]);

@@ -41,7 +41,7 @@ TEST_CASE("time series: header and rows from one table, unique names, a unit on 
   CHECK(unique.size() == sink.names.size());
   for (const auto& row : sink.rows) REQUIRE(row.size() == sink.names.size());
 
-  // Units the project writes in column names (README); dimensionless columns by name.
+  // Units the project writes in column names (docs/command-line.md); dimensionless columns by name.
   const std::vector<std::string> units = {"_s", "_m", "_mps", "_Pa", "_deg", "_dps", "_J", "_pct", "_N", "_m2"};
   const std::set<std::string> dimensionless = {"mach", "quat_w", "quat_x", "quat_y", "quat_z", "nav_window_open"};  // a flag, 0 or 1
   for (const std::string& name : sink.names) {
