@@ -54,7 +54,8 @@ def read_parameters(run_dir):
 
 def mark_events(ax, events, label=False):
     """Vertical lines at the first event of each marked kind; with `label`, their names along the
-    top, events closer than 2 % of the time axis sharing one label (so the names never overprint)."""
+    top, events closer than 2 % of the time axis sharing one label. Returns the labels, for
+    stack_labels once the layout is final."""
     first = {}
     for e in events:
         for name, text in MARKED:
@@ -64,7 +65,7 @@ def mark_events(ax, events, label=False):
     for name, (t, _) in marks:
         ax.axvline(t, color="k", linestyle="--" if name.startswith("release") else ":", linewidth=0.8, alpha=0.7)
     if not label or not marks:
-        return
+        return []
     lo, hi = ax.get_xlim()
     near = 0.02 * (hi - lo)
     groups = []
@@ -73,15 +74,37 @@ def mark_events(ax, events, label=False):
             groups[-1][1].append(text)
         else:
             groups.append((t, [text]))
-    for t, texts in groups:
-        ax.text(t, 1.01, ", ".join(texts), transform=ax.get_xaxis_transform(), rotation=45, fontsize=7,
-                ha="left", va="bottom")
+    return [ax.text(t, 1.02, ", ".join(texts), transform=ax.get_xaxis_transform(), fontsize=7, ha="left",
+                    va="bottom", bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor="none", alpha=0.8))
+            for t, texts in groups]
+
+
+def stack_labels(ax, labels):
+    """The event labels level along the top of the axes, each in the first row where it overlaps no
+    label before it (rows upward), and right-aligned on its line where it would run off the axes.
+    (Rotated at 45 deg they took a third of the figure's height.)"""
+    if not labels:
+        return
+    renderer = ax.figure.canvas.get_renderer()
+    right = ax.get_window_extent(renderer).x1
+    rows = []  # per row, the boxes placed in it
+    for text in labels:
+        if text.get_window_extent(renderer).x1 > right:
+            text.set_ha("right")
+        box = text.get_window_extent(renderer)
+        row = next((k for k, boxes in enumerate(rows) if not any(box.overlaps(b) for b in boxes)), len(rows))
+        if row == len(rows):
+            rows.append([])
+        height = box.height / ax.get_window_extent(renderer).height
+        text.set_y(1.02 + row * 1.15 * height)
+        rows[row].append(text.get_window_extent(renderer))
 
 
 def time_panels(series, events, panels, title, folder, name, who):
     """Stacked panels against time: each a list of (column, label) with its y label."""
     t = series["t_s"]
     fig, axes = plt.subplots(len(panels), 1, figsize=(9, 2.3 * len(panels) + 0.8), sharex=True, squeeze=False)
+    labels = []
     for k, (ax, (ylabel, lines, extra)) in enumerate(zip(axes[:, 0], panels)):
         for column, label, scale in lines:
             if column in series:
@@ -90,11 +113,15 @@ def time_panels(series, events, panels, title, folder, name, who):
             extra(ax)
         ax.set_ylabel(ylabel, fontsize=8)
         ax.grid(alpha=0.3)
-        if len(lines) > 1 or extra:
+        if len(lines) > 4:  # many curves: the legend beside the panel, off the data
+            ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+        elif len(lines) > 1 or extra:
             ax.legend(fontsize=7, loc="best")
-        mark_events(ax, events, label=k == 0)
+        labels += mark_events(ax, events, label=k == 0)
     axes[-1, 0].set_xlabel("time (s)")
     fig.suptitle(f"{who}: {title}", fontsize=10)
+    fig.tight_layout()
+    stack_labels(axes[0, 0], labels)
     fig.tight_layout()
     return pc.save(fig, folder, name)
 
@@ -139,9 +166,14 @@ def rates_figure(series, events, folder, who):
 def risers_figure(series, events, folder, who):
     tensions = [(c, c[2:-2], 1e3) for c in series if c.startswith("T_") and c.endswith("_N")]
     areas = [(c, c[4:-3], 1.0) for c in series if c.startswith("CdS_") and c.endswith("_m2")]
+    def log_area(ax):
+        # Drogues of tens of m^2 beside mains of hundreds: a log axis shows both (zero, not out yet, is left off).
+        ax.set_yscale("log")
+        ax.set_ylim(bottom=0.5)
+
     return time_panels(series, events, [
         ("riser tension (kN)", tensions, None),
-        ("drag area CdS (m$^2$)", areas, None),
+        ("drag area CdS (m$^2$), log scale", areas, log_area),
     ], "riser tensions and canopy drag areas", folder, "risers.png", who)
 
 

@@ -91,10 +91,15 @@ DerivedQuantities deriveQuantities(const ScenarioSpec& scene, const CapsuleAero&
     }
   }
   d.drogues = static_cast<int>(arms.size());
+  // The lever arm of the drogues' resultant: each drogue's R weighted by its share of the drag area
+  // (issue 18: unequal drogues pull unequally; the plain mean treated a small drogue as a large one).
+  // For equal drogues the weights are 1/2 or 1, exact in binary: the Orion scenes' figures are
+  // bit-identical to the plain mean's.
   Vec3 mean_arm = Vec3::Zero();
   for (const auto& [r, cds] : arms) {
-    d.attach_radius_m += r.norm() / static_cast<double>(arms.size());
-    mean_arm += r / static_cast<double>(arms.size());
+    const double w = d.drogue_drag_area_m2 > 0 ? cds / d.drogue_drag_area_m2 : 1.0 / static_cast<double>(arms.size());
+    d.attach_radius_m += w * r.norm();
+    mean_arm += w * r;
   }
   d.attach_arm_m = mean_arm;
   // eq. 11-12: R = -|R| [cos a_hang, 0, sin a_hang] in the pitch plane.

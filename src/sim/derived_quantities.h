@@ -17,8 +17,9 @@ struct DerivedQuantities {
   double apex_trim_alpha_deg = 0;       // the stable apex-forward trim
   int drogues = 0;                      // drogues that deploy (failures removed)
   double drogue_drag_area_m2 = 0;       // their full-open CdS, summed
-  double attach_radius_m = 0;           // |R| of eq. 11, mean over the deployed drogues
-  Vec3 attach_arm_m = Vec3::Zero();     // mean R (CG to attach point) of the deployed drogues, body axes
+  double attach_radius_m = 0;           // |R| of eq. 11, over the deployed drogues weighted by drag area
+  Vec3 attach_arm_m = Vec3::Zero();     // R (CG to attach point) of the deployed drogues weighted by their
+                                        // drag areas (their resultant's lever arm), body axes
   double attach_alpha_deg = 0;          // geometric angle of R (eq. 11-12): zero riser moment here
   double hang_alpha_deg = 0;            // equilibrium of riser and static aero moments (eq. 7, 18)
   double window_altitude_m = 0;

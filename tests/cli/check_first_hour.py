@@ -141,6 +141,8 @@ r3 = run("stress", stress_scene, "--grid", "alpha_deg=160", "--grid", "q_dps=-50
 for name in ("runs.csv", "grid.csv", "contacts.csv"):
     files[name] = os.path.join(work, "units_stress", name)
 check(r.returncode == 0 and r2.returncode == 0 and r3.returncode == 0, "a run, a campaign and a stress sweep for the headers")
+check("stress: 1/1 runs (100 %)" in r3.stderr and "\r" not in r3.stderr,
+      f"stress's progress off a terminal, plain lines: {r3.stderr.strip().splitlines()[-1:] if r3.stderr.strip() else ''}")
 for name, path in files.items():
     if not os.path.exists(path):
         check(False, name + " written")
