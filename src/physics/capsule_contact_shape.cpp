@@ -3,18 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <stdexcept>
 
 namespace chutesim {
 
 namespace {
-
-// The zones a query reports, in zoneNames() order.
-enum Zone { kHeatShield, kBackshell, kForwardBayCover, kTunnelHatch, kAttachFittings, kRcsPitch, kRcsYaw };
-const std::array<const char*, 7> kZoneNames = {"heat_shield",    "backshell", "forward_bay_cover", "tunnel_hatch",
-                                               "attach_fittings", "rcs_pitch", "rcs_yaw"};
-const char* const kMarker = "apex_side_marker";  // part of the backshell
 
 // Tolerances of the construction, m unless stated. The mesh's vertices are written to 1e-6 m.
 // A profile point this near the line through its neighbours is on it (well above the vertices'
@@ -31,9 +26,16 @@ constexpr double kMinEdge_m = 1e-4;
 // away (the cone's top, under the bay cover's 6 cm ring, is the nearest).
 constexpr double kOnMesh_m = 1e-4;
 // Two box triangles are on one plane when their normals' dot product is within this of 1 (the
-// rounding tilts a 0.1 m face by some 1e-5 rad) and their offsets within kSameOffset_m.
+// rounding tilts a 0.1 m face by some 1e-5 rad) and each vertex of the one lies within
+// kSameOffsetPerSize times its own triangle's size of the other's plane. Relative, not absolute
+// (issue 18): an absolute offset, measured from the origin, grew with the box's distance from it
+// and split a face of a box written to 6 decimals 3 m out into two planes.
 constexpr double kSamePlane = 1e-6;
-constexpr double kSameOffset_m = 1e-5;
+constexpr double kSameOffsetPerSize = 1e-3;
+// A group goes around the body axis when no gap between its vertices' azimuths exceeds this, and
+// the centroid of its vertices is within kOnAxisPerRadius of its largest radius from the axis.
+constexpr double kMaxAzimuthGap_rad = 30.0 * kDegToRad;
+constexpr double kOnAxisPerRadius = 0.02;
 // A box's face normals are orthogonal to within this (cosine).
 constexpr double kOrthogonal = 1e-3;
 // Nearer than this to the axis, a point's radial direction is taken as +y; nearer than this to
@@ -46,26 +48,55 @@ double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x
 
 std::string quoted(const std::string& name) { return "'" + name + "'"; }
 
-// The group named `name`, which must have triangles.
-const ZoneTriangles& needGroup(const std::vector<ZoneTriangles>& groups, const char* name) {
-  for (const ZoneTriangles& g : groups) {
-    if (g.name != name) continue;
-    if (g.triangles.empty()) {
-      throw std::invalid_argument("capsule contact shape: mesh group " + quoted(name) + " has no triangles");
-    }
-    return g;
-  }
-  throw std::invalid_argument("capsule contact shape: no mesh group " + quoted(name));
-}
-
-const ZoneTriangles* optionalGroup(const std::vector<ZoneTriangles>& groups, const char* name) {
-  for (const ZoneTriangles& g : groups) {
-    if (g.name == name && !g.triangles.empty()) return &g;
-  }
-  return nullptr;
-}
-
 Vec2 halfPlane(const Vec3& v) { return Vec2(v.x(), std::sqrt(v.y() * v.y() + v.z() * v.z())); }
+
+// Whether a group is a surface of revolution about +x, by the rule of issue 18 that needs no name:
+// its vertices go all the way around the axis (no azimuth gap over kMaxAzimuthGap_rad) about a
+// centre on it.
+bool aroundTheAxis(const ZoneTriangles& g) {
+  std::vector<double> azimuths;
+  Vec3 sum = Vec3::Zero();
+  double widest = 0;
+  size_t count = 0;
+  for (const auto& t : g.triangles) {
+    for (const Vec3& v : t) {
+      sum += v;
+      ++count;
+      widest = std::max(widest, halfPlane(v).y());
+    }
+  }
+  if (!(widest > 0)) return false;
+  for (const auto& t : g.triangles) {
+    for (const Vec3& v : t) {
+      if (halfPlane(v).y() > 1e-6 * widest) azimuths.push_back(std::atan2(v.z(), v.y()));
+    }
+  }
+  const Vec3 centroid = sum / static_cast<double>(count);
+  if (std::hypot(centroid.y(), centroid.z()) > kOnAxisPerRadius * widest || azimuths.size() < 3) return false;
+  std::sort(azimuths.begin(), azimuths.end());
+  double gap = azimuths.front() + 2 * kPi - azimuths.back();
+  for (size_t i = 1; i < azimuths.size(); ++i) gap = std::max(gap, azimuths[i] - azimuths[i - 1]);
+  return gap <= kMaxAzimuthGap_rad;
+}
+
+// The groups' vertices in the (x, rho) half plane.
+std::vector<Vec2> profilePoints(const std::vector<const ZoneTriangles*>& groups) {
+  std::vector<Vec2> points;
+  for (const ZoneTriangles* g : groups) {
+    for (const auto& t : g->triangles) {
+      for (const Vec3& v : t) points.push_back(halfPlane(v));
+    }
+  }
+  return points;
+}
+
+std::string groupNames(const std::vector<const ZoneTriangles*>& groups) {
+  std::string out = groups.size() == 1 ? "mesh group " : "mesh groups ";
+  for (size_t i = 0; i < groups.size(); ++i) {
+    out += (i == 0 ? "" : i + 1 == groups.size() ? " and " : ", ") + quoted(groups[i]->name);
+  }
+  return out;
+}
 
 // The convex hull of `points` (Andrew's monotone chain), clockwise in the (x, rho) plane (up the
 // nose first, with x to the right and rho up) from its lowest-x, lowest-rho point. Points within
@@ -93,44 +124,158 @@ std::vector<Vec2> convexHullClockwise(std::vector<Vec2> points) {
   return hull;
 }
 
+// The profile of `points` closed along the axis (from their lowest to their highest x): its
+// clockwise hull, and how deep the deepest point lies inside it (0 for a convex profile).
+struct Profile {
+  std::vector<Vec2> polygon;
+  double hollow_m = 0;
+};
+Profile closedProfile(std::vector<Vec2> points) {
+  const auto [x_lo, x_hi] = std::minmax_element(points.begin(), points.end(),
+                                                [](const Vec2& a, const Vec2& b) { return a.x() < b.x(); });
+  const Vec2 axis_lo(x_lo->x(), 0), axis_hi(x_hi->x(), 0);
+  points.push_back(axis_lo);
+  points.push_back(axis_hi);
+  Profile p;
+  p.polygon = convexHullClockwise(points);
+  for (const Vec2& v : points) {
+    double outside = -1e300;
+    for (size_t i = 0; i < p.polygon.size(); ++i) {
+      const Vec2 a = p.polygon[i], b = p.polygon[(i + 1) % p.polygon.size()];
+      const double length = (b - a).norm();
+      if (!(length > 0)) continue;
+      const Vec2 u = (b - a) / length;
+      outside = std::max(outside, Vec2(-u.y(), u.x()).dot(v - a));
+    }
+    p.hollow_m = std::max(p.hollow_m, -outside);
+  }
+  return p;
+}
+
 }  // namespace
 
-CapsuleContactShape::CapsuleContactShape(const std::vector<ZoneTriangles>& groups)
-    : m_zone_names(kZoneNames.begin(), kZoneNames.end()) {
-  const ZoneTriangles& heat_shield = needGroup(groups, kZoneNames[kHeatShield]);
-  const ZoneTriangles& backshell = needGroup(groups, kZoneNames[kBackshell]);
-  const ZoneTriangles& bay_cover = needGroup(groups, kZoneNames[kForwardBayCover]);
-  const ZoneTriangles& tunnel = needGroup(groups, kZoneNames[kTunnelHatch]);
-  const ZoneTriangles* marker = optionalGroup(groups, kMarker);
-  std::array<const ZoneTriangles*, 3> box_groups{};
-  for (int z = kAttachFittings; z <= kRcsYaw; ++z) box_groups[size_t(z - kAttachFittings)] = &needGroup(groups, kZoneNames[size_t(z)]);
-
-  // The hull's triangles alone classify the profile's edges (the boxes would shadow the shell).
-  std::vector<const ZoneTriangles*> body = {&heat_shield, &backshell};
-  if (marker) body.push_back(marker);
-  std::vector<ZoneTriangles> hull_groups;
-  for (const ZoneTriangles* g : body) hull_groups.push_back(*g);
-  hull_groups.push_back(bay_cover);
-  hull_groups.push_back(tunnel);
-  const CapsuleZones hull(std::move(hull_groups));
-
-  // Sample the edges on the meridian of the body's widest vertex: the mesh's rings share their
-  // azimuths, so on it the mesh's facets pass through the profile (elsewhere they cut inside it).
-  Vec3 widest = Vec3::Zero();
-  for (const ZoneTriangles* g : body) {
+CapsuleContactShape::CapsuleContactShape(const std::vector<ZoneTriangles>& groups) {
+  // The mesh's groups are its zones, named as the mesh names them (issue 18); their geometry says
+  // what each is, by rules that need no name:
+  //  - a group that goes around the body axis is a surface of revolution, a zone of the profile;
+  //    in order of their lowest x, such groups are joined into one convex piece for as long as the
+  //    joined profile stays convex, and start a new piece where it would not (the shipped mesh:
+  //    heat shield with backshell, then the forward bay cover, then the tunnel);
+  //  - any other group whose every vertex lies on a piece's profile is a patch of that shell (a
+  //    painted stripe): it shapes the profile and belongs to the zone of the nearest revolved
+  //    group;
+  //  - the rest are solids off the axis, made of closed boxes (fittings, pods), each group a zone.
+  // Zones: the revolved ones nose to lid, then the boxes' groups, in the mesh's order. A group
+  // without triangles is left out.
+  std::vector<const ZoneTriangles*> revolved, others;
+  for (const ZoneTriangles& g : groups) {
+    if (g.triangles.empty()) continue;
+    (aroundTheAxis(g) ? revolved : others).push_back(&g);
+  }
+  if (revolved.empty()) {
+    throw std::invalid_argument("capsule contact shape: no mesh group goes around the body axis (+x), so there is no "
+                                "shell to touch (a heat shield, a backshell)");
+  }
+  for (const ZoneTriangles* g : revolved) {
+    const Profile own = closedProfile(profilePoints({g}));
+    if (own.hollow_m > kOnHull_m) {
+      throw std::invalid_argument("capsule contact shape: the profile of " + groupNames({g}) + " is not convex (a vertex lies " +
+                                  std::to_string(own.hollow_m) + " m inside its hull)");
+    }
+  }
+  const auto lowestX = [](const ZoneTriangles* g) {
+    double lo = 1e300;
     for (const auto& t : g->triangles) {
-      for (const Vec3& v : t) {
-        if (halfPlane(v).y() > halfPlane(widest).y()) widest = v;
+      for (const Vec3& v : t) lo = std::min(lo, v.x());
+    }
+    return lo;
+  };
+  std::stable_sort(revolved.begin(), revolved.end(),
+                   [&](const ZoneTriangles* a, const ZoneTriangles* b) { return lowestX(a) < lowestX(b); });
+  std::vector<std::vector<const ZoneTriangles*>> pieces;
+  for (const ZoneTriangles* g : revolved) {
+    if (!pieces.empty()) {
+      std::vector<const ZoneTriangles*> joined = pieces.back();
+      joined.push_back(g);
+      if (closedProfile(profilePoints(joined)).hollow_m <= kOnHull_m) {
+        pieces.back() = joined;
+        continue;
+      }
+    }
+    pieces.push_back({g});
+  }
+  for (const auto& piece : pieces) {
+    for (const ZoneTriangles* g : piece) m_zone_names.push_back(g->name);
+  }
+  // Patches: on a piece's profile, within kOnHull_m.
+  std::map<std::string, int> zone_of;  // mesh group -> zone, for the profile's edges
+  for (size_t z = 0; z < m_zone_names.size(); ++z) zone_of[m_zone_names[z]] = static_cast<int>(z);
+  std::vector<const ZoneTriangles*> solids;
+  for (const ZoneTriangles* g : others) {
+    const std::vector<Vec2> points = profilePoints({g});
+    int on_piece = -1;
+    for (size_t k = 0; k < pieces.size() && on_piece < 0; ++k) {
+      const Profile hull = closedProfile(profilePoints(pieces[k]));
+      bool on = true;
+      for (const Vec2& v : points) {
+        double d = 1e300;
+        for (size_t i = 0; i < hull.polygon.size(); ++i) {
+          const Vec2 a = hull.polygon[i], b = hull.polygon[(i + 1) % hull.polygon.size()];
+          const Vec2 ab = b - a;
+          const double t = ab.squaredNorm() > 0 ? std::clamp((v - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+          d = std::min(d, (v - (a + t * ab)).norm());
+        }
+        on = on && d <= kOnHull_m;
+      }
+      if (on) on_piece = static_cast<int>(k);
+    }
+    if (on_piece < 0) {
+      solids.push_back(g);
+      continue;
+    }
+    // The zone of the piece's revolved group nearest to the patch's first vertex.
+    const Vec3 v = g->triangles.front()[0];
+    int best = zone_of[pieces[static_cast<size_t>(on_piece)].front()->name];
+    double best_d = 1e300;
+    for (const ZoneTriangles* r : pieces[static_cast<size_t>(on_piece)]) {
+      const CapsuleZones one(std::vector<ZoneTriangles>(1, *r));
+      const double d = one.nearest(v).distance_m;
+      if (d < best_d) {
+        best_d = d;
+        best = zone_of[r->name];
+      }
+    }
+    zone_of[g->name] = best;
+    pieces[static_cast<size_t>(on_piece)].push_back(g);
+  }
+
+  // The revolved groups' and patches' triangles alone classify the profile's edges (the boxes
+  // would shadow the shell).
+  std::vector<ZoneTriangles> hull_groups;
+  for (const auto& piece : pieces) {
+    for (const ZoneTriangles* g : piece) hull_groups.push_back(*g);
+  }
+  const CapsuleZones hull(std::move(hull_groups));
+  std::vector<int> hull_zone;  // the zone of each of hull's groups
+  for (int i = 0; i < hull.size(); ++i) hull_zone.push_back(zone_of[hull.name(i)]);
+
+  // Sample the edges on the meridian of the widest vertex: the mesh's rings share their azimuths,
+  // so on it the mesh's facets pass through the profile (elsewhere they cut inside it).
+  Vec3 widest = Vec3::Zero();
+  for (const auto& piece : pieces) {
+    for (const ZoneTriangles* g : piece) {
+      for (const auto& t : g->triangles) {
+        for (const Vec3& v : t) {
+          if (halfPlane(v).y() > halfPlane(widest).y()) widest = v;
+        }
       }
     }
   }
   const double azimuth = std::atan2(widest.z(), widest.y());
 
-  // One piece per part of the profile that is convex: the forward bay cover's ring stands on the
-  // top of the cone (a concave corner), and the tunnel on its disc (another).
-  std::vector<Vec2> outline = addRevolvedPiece(body, "mesh groups 'heat_shield' and 'backshell'", hull, azimuth);
-  for (const ZoneTriangles* g : {&bay_cover, &tunnel}) {
-    const std::vector<Vec2> more = addRevolvedPiece({g}, "mesh group " + quoted(g->name), hull, azimuth);
+  std::vector<Vec2> outline;
+  for (const auto& piece : pieces) {
+    const std::vector<Vec2> more = addRevolvedPiece(piece, groupNames(piece), hull, hull_zone, azimuth);
     outline.insert(outline.end(), more.begin(), more.end());
   }
   for (Edge& e : m_edges) {
@@ -138,7 +283,10 @@ CapsuleContactShape::CapsuleContactShape(const std::vector<ZoneTriangles>& group
     m_meridian_length += e.length;
   }
 
-  for (size_t i = 0; i < box_groups.size(); ++i) addBoxes(*box_groups[i], kAttachFittings + static_cast<int>(i));
+  for (const ZoneTriangles* g : solids) {
+    m_zone_names.push_back(g->name);
+    addBoxes(*g, static_cast<int>(m_zone_names.size()) - 1);
+  }
 
   // The bounding sphere: about the middle of the pieces' extent, out to the farthest point of
   // each profile vertex's circle and each box corner.
@@ -165,7 +313,7 @@ CapsuleContactShape::CapsuleContactShape(const std::vector<ZoneTriangles>& group
 // triangle, and consecutive cuts of one edge alike are joined again.
 std::vector<CapsuleContactShape::Vec2> CapsuleContactShape::addRevolvedPiece(
     const std::vector<const ZoneTriangles*>& groups, const std::string& what, const CapsuleZones& hull,
-    double azimuth_rad) {
+    const std::vector<int>& hull_zone, double azimuth_rad) {
   std::vector<Vec2> points;
   for (const ZoneTriangles* g : groups) {
     for (const auto& t : g->triangles) {
@@ -185,11 +333,7 @@ std::vector<CapsuleContactShape::Vec2> CapsuleContactShape::addRevolvedPiece(
   }
 
   const Vec3 e_rho(0, std::cos(azimuth_rad), std::sin(azimuth_rad));
-  const auto zoneOf = [&](int hull_zone) {
-    const std::string& name = hull.name(hull_zone);
-    if (name == kMarker) return static_cast<int>(kBackshell);
-    return static_cast<int>(std::find(m_zone_names.begin(), m_zone_names.end(), name) - m_zone_names.begin());
-  };
+  const auto zoneOf = [&](int hull_group) { return hull_zone[static_cast<size_t>(hull_group)]; };
 
   Piece piece;
   piece.first_edge = m_edges.size();
@@ -298,13 +442,19 @@ void CapsuleContactShape::addBoxes(const ZoneTriangles& group, int zone) {
       const Vec3 cross = (t[1] - t[0]).cross(t[2] - t[0]);
       if (!(cross.norm() > 0)) continue;  // a degenerate triangle bounds nothing
       const Vec3 n = cross.normalized();
+      const double size = std::max({(t[1] - t[0]).norm(), (t[2] - t[1]).norm(), (t[0] - t[2]).norm()});
       const bool known = std::any_of(planes.begin(), planes.end(), [&](const auto& p) {
-        return p.first.dot(n) > 1 - kSamePlane && std::abs(p.second - n.dot(t[0])) < kSameOffset_m;
+        return p.first.dot(n) > 1 - kSamePlane &&
+               std::all_of(t.begin(), t.end(), [&](const Vec3& v) {
+                 return std::abs(p.first.dot(v) - p.second) < kSameOffsetPerSize * size;
+               });
       });
       if (!known) planes.emplace_back(n, n.dot(t[0]));
     }
     if (planes.size() != 6) {
-      throw std::invalid_argument(where + " is not a closed box (" + std::to_string(planes.size()) + " face planes)");
+      throw std::invalid_argument(where + " neither goes around the body axis nor lies on its shell, and is not a closed "
+                                  "box (" + std::to_string(planes.size()) + " face planes; off the axis, closed boxes are "
+                                  "the solids supported)");
     }
     std::vector<Vec3> axes;
     std::vector<bool> paired(planes.size(), false);

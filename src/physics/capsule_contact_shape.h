@@ -3,20 +3,26 @@
 // the mesh asset's groups (structural frame, metres), queried for the signed distance, outward
 // normal, nearest surface point and zone of a point near it.
 //
-// Pieces, all derived from the mesh's vertices:
-//  - three solids of revolution about +x: the body (heat shield, and the backshell with its marker
-//    stripe), the forward bay cover (its ring and disc) and the tunnel (tunnel_hatch). Each is the
-//    convex hull of its groups' vertices in the (x, rho) half plane, closed along the axis. They
-//    are separate because their union is not convex: the bay cover's ring stands on the narrowing
-//    cone, and the tunnel on the bay cover's disc (a single hull would fill the corner at the
-//    cone's top, up to 3 cm proud of the cone, and hide the step a riser can catch on). They are
-//    queried together as one exact 2D profile: a profile edge is surface only where mesh triangles
-//    lie on it, so the axis and the faces where two pieces meet (the cone's top, the disc under
-//    the tunnel) are not, and a point inside comes out through the nearest real surface.
-//  - one box per closed box of attach_fittings, rcs_pitch and rcs_yaw (two each in the shipped
-//    mesh), from its triangles' planes. The boxes sink into the shell; the union with the
-//    revolved profile is the smallest signed distance of the pieces, exact outside the solid and
+// The mesh's groups are its zones, named as the mesh names them (issue 18); no name is required,
+// and what each group is comes from its geometry:
+//  - a group whose vertices go all the way around +x about a centre on it is a surface of
+//    revolution. In order of their lowest x, such groups are joined into one convex solid of
+//    revolution for as long as the joined (x, rho) profile stays convex; where it would not, a new
+//    piece starts (the shipped mesh gives three: heat shield with backshell, the forward bay cover,
+//    the tunnel). They are separate because their union is not convex: the bay cover's ring stands
+//    on the narrowing cone, and the tunnel on the bay cover's disc (a single hull would fill the
+//    corner at the cone's top, up to 3 cm proud of the cone, and hide the step a riser can catch
+//    on). They are queried together as one exact 2D profile: a profile edge is surface only where
+//    mesh triangles lie on it, so the axis and the faces where two pieces meet (the cone's top, the
+//    disc under the tunnel) are not, and a point inside comes out through the nearest real surface.
+//  - a group off the axis whose vertices all lie on a piece's profile is a patch of that shell (the
+//    shipped apex-side marker stripe): it shapes the profile and takes the zone of the nearest
+//    revolved group of its piece.
+//  - any other group is a solid off the axis made of closed boxes (the shipped attach fittings and
+//    RCS pods), each box from its triangles' planes. The boxes sink into the shell; the union with
+//    the revolved profile is the smallest signed distance of the pieces, exact outside the solid and
 //    wherever a single piece holds the point.
+// Zones: the revolved groups nose to lid, then the box groups in the mesh's order.
 //
 // Also an unwrapped picture of the surface for the contact map of a stress sweep: azimuth about
 // +x and the arc length (meridian) along the revolved profile from the heat-shield nose to the
@@ -34,12 +40,10 @@ namespace chutesim {
 
 class CapsuleContactShape final : public ContactShape {
  public:
-  // `groups` are the mesh groups by name (as CapsuleZones takes them). Needs heat_shield,
-  // backshell, forward_bay_cover, tunnel_hatch, attach_fittings, rcs_pitch and rcs_yaw, each with
-  // triangles; apex_side_marker is optional (a stripe cut out of the backshell, whose profile the
-  // backshell's own vertices already give). Throws std::invalid_argument naming the group that is
-  // missing, empty or unusable (a box group whose pieces are not closed boxes, a revolved group
-  // whose profile spans no area or is not convex in the (x, rho) plane).
+  // `groups` are the mesh groups (as CapsuleZones takes them); a group without triangles is left
+  // out. Throws std::invalid_argument when no group goes around the axis, or naming the group that
+  // is unusable (one off the axis and off the shell that is not made of closed boxes, a revolved
+  // group whose profile spans no area or is not convex in the (x, rho) plane).
   explicit CapsuleContactShape(const std::vector<ZoneTriangles>& groups);
 
   Vec3 boundCentre() const override { return m_bound_centre; }
@@ -47,7 +51,8 @@ class CapsuleContactShape final : public ContactShape {
   // Exact signed distance (m) to the revolved profile and to each box; the smallest wins. No
   // allocation; pieces whose bounding sphere is farther than the best so far are skipped.
   ContactQuery query(const Vec3& p) const override;
-  // heat_shield, backshell, forward_bay_cover, tunnel_hatch, attach_fittings, rcs_pitch, rcs_yaw.
+  // The mesh's names of the zones (the shipped mesh: heat_shield, backshell, forward_bay_cover,
+  // tunnel_hatch, attach_fittings, rcs_pitch, rcs_yaw).
   const std::vector<std::string>& zoneNames() const override { return m_zone_names; }
 
   // A place on the unwrapped surface: azimuth about +x, atan2(z, y) in degrees in (-180, 180]
@@ -121,14 +126,14 @@ class CapsuleContactShape final : public ContactShape {
   // Adds the revolved piece of `groups` (`what` names them in errors) and its surface edges;
   // returns its profile's vertices. `hull` classifies the edges, sampled at `azimuth_rad`.
   std::vector<Vec2> addRevolvedPiece(const std::vector<const ZoneTriangles*>& groups, const std::string& what,
-                                     const CapsuleZones& hull, double azimuth_rad);
+                                     const CapsuleZones& hull, const std::vector<int>& hull_zone, double azimuth_rad);
   void addBoxes(const ZoneTriangles& group, int zone);
   ProfileHit nearestOnProfile(const Vec2& q) const;
   static void queryBox(const Box& box, const Vec3& p, ContactQuery& best);
   SurfaceCoord coordOf(const Vec3& p, const ProfileHit& hit) const;
 
   std::vector<std::string> m_zone_names;
-  std::vector<Piece> m_pieces;  // body, forward bay cover, tunnel
+  std::vector<Piece> m_pieces;  // nose to lid (the shipped mesh: body, forward bay cover, tunnel)
   std::vector<Edge> m_edges;    // every surface edge, in meridian order
   std::vector<Box> m_boxes;
   Vec3 m_bound_centre = Vec3::Zero();

@@ -354,7 +354,10 @@ TEST_CASE("capsule contact shape: unwrapped coordinates, bands and features") {
   CHECK(std::count_if(features.begin(), features.end(), [](const auto& f) { return f.zone == "rcs_yaw"; }) == 2);
 }
 
-TEST_CASE("capsule contact shape: a missing, empty or unusable group is named") {
+// No group name is required (issue 18): the zones are the mesh's groups, named as it names them, and
+// what each is comes from its geometry. Any one group may be missing or empty: the shape is built
+// from the rest, and its zones are theirs.
+TEST_CASE("capsule contact shape: no group is required, the zones are the mesh's own") {
   const std::vector<ZoneTriangles> shipped = shippedGroups();
   const auto messageOf = [](const std::vector<ZoneTriangles>& groups) -> std::string {
     try {
@@ -364,22 +367,61 @@ TEST_CASE("capsule contact shape: a missing, empty or unusable group is named") 
     }
     return "";
   };
+  const CapsuleContactShape whole(shipped);
+  CHECK(whole.zoneNames() == std::vector<std::string>{"heat_shield", "backshell", "forward_bay_cover", "tunnel_hatch",
+                                                       "attach_fittings", "rcs_pitch", "rcs_yaw"});
   for (const char* name :
        {"heat_shield", "backshell", "forward_bay_cover", "tunnel_hatch", "attach_fittings", "rcs_pitch", "rcs_yaw"}) {
     CAPTURE(name);
     std::vector<ZoneTriangles> missing = shipped, empty = shipped;
+    // The marker stripe is a patch of the backshell: it goes with it (alone, off any shell and not
+    // a closed solid, it is refused).
+    for (std::vector<ZoneTriangles>* v : {&missing, &empty}) {
+      if (std::string(name) == "backshell") {
+        v->erase(std::find_if(v->begin(), v->end(), [](const ZoneTriangles& g) { return g.name == "apex_side_marker"; }));
+      }
+    }
     missing.erase(std::find_if(missing.begin(), missing.end(), [&](const ZoneTriangles& g) { return g.name == name; }));
     std::find_if(empty.begin(), empty.end(), [&](const ZoneTriangles& g) { return g.name == name; })->triangles.clear();
-    const std::string m1 = messageOf(missing), m2 = messageOf(empty);
-    CHECK(m1.find(name) != std::string::npos);
-    CHECK(m2.find(name) != std::string::npos);
-    CHECK(m1.find('\n') == std::string::npos);
+    CHECK(messageOf(missing).empty());
+    CHECK(messageOf(empty).empty());
+    const CapsuleContactShape without(missing);
+    std::vector<std::string> expected = whole.zoneNames();
+    expected.erase(std::find(expected.begin(), expected.end(), name));
+    CHECK(without.zoneNames() == expected);
   }
+  // Named its own way, without the pods: the same shell, the zones by the new names.
+  std::vector<ZoneTriangles> renamed;
+  for (const ZoneTriangles& g : shipped) {
+    if (g.name == "rcs_pitch" || g.name == "rcs_yaw") continue;
+    ZoneTriangles r = g;
+    r.name = "Part " + g.name;
+    renamed.push_back(r);
+  }
+  const CapsuleContactShape other(renamed);
+  CHECK(other.zoneNames() == std::vector<std::string>{"Part heat_shield", "Part backshell", "Part forward_bay_cover",
+                                                       "Part tunnel_hatch", "Part attach_fittings"});
+  for (const Vec3& p : {Vec3(1.5, 0, 2.2), Vec3(0.1, 0.5, 0.3), Vec3(3.0, 0.2, 0.1), Vec3(2.0, 0.3, 1.6)}) {
+    CAPTURE(p);
+    const ContactQuery a = whole.query(p), b = other.query(p);
+    CHECK(b.distance_m == a.distance_m);
+    CHECK(other.zoneNames()[static_cast<size_t>(b.zone)] == "Part " + whole.zoneNames()[static_cast<size_t>(a.zone)]);
+  }
+  // Nothing around the axis: no shell.
+  std::vector<ZoneTriangles> pods_only;
+  for (const ZoneTriangles& g : shipped) {
+    if (g.name == "rcs_pitch" || g.name == "attach_fittings") pods_only.push_back(g);
+  }
+  CHECK(messageOf(pods_only).find("no mesh group goes around the body axis") != std::string::npos);
+  std::vector<ZoneTriangles> stray = shipped;
+  stray.erase(std::find_if(stray.begin(), stray.end(), [](const ZoneTriangles& g) { return g.name == "backshell"; }));
+  CHECK(messageOf(stray).find("'apex_side_marker'") != std::string::npos);
   // A pod with one face gone is not a closed box.
   std::vector<ZoneTriangles> open = shipped;
   auto& pods = std::find_if(open.begin(), open.end(), [](const ZoneTriangles& g) { return g.name == "rcs_pitch"; })->triangles;
   pods.erase(pods.begin(), pods.begin() + 2);
-  CHECK(messageOf(open).find("rcs_pitch") != std::string::npos);
+  CHECK(messageOf(open).find("'rcs_pitch'") != std::string::npos);
+  CHECK(messageOf(open).find("not a closed box") != std::string::npos);
   // A revolved group with a hollow in its profile is refused rather than filled in: the bay
   // cover's ring stands on the narrowing cone, so with the cover in the backshell the hull would
   // bridge the corner at the cone's top.
@@ -400,3 +442,33 @@ TEST_CASE("capsule contact shape: a missing, empty or unusable group is named") 
   }
 }
 
+// A box written to 6 decimals far from the origin is still one box (issue 18): the plane test is
+// relative to each triangle's size. With the absolute 1e-5 m offset, measured from the origin, the
+// rounding's tilt of a face times 3 m split it into two planes ("not a closed box (7 face planes)").
+TEST_CASE("capsule contact shape: a box rounded to 6 decimals 3 m out is one box") {
+  std::vector<ZoneTriangles> groups = shippedGroups();
+  groups.erase(std::remove_if(groups.begin(), groups.end(), [](const ZoneTriangles& g) { return isBoxZone(g.name); }),
+               groups.end());
+  // A 4 x 3 x 2 cm box at (2.1, 1.7, 1.2), turned 0.37 rad about x, vertices rounded to 1e-6 m.
+  const Mat3 turn = Eigen::AngleAxisd(0.37, Vec3::UnitX()).toRotationMatrix() *
+                    Eigen::AngleAxisd(0.21, Vec3::UnitZ()).toRotationMatrix();
+  const Vec3 centre(2.1, 1.7, 1.2), half(0.02, 0.015, 0.01);
+  std::array<Vec3, 8> c;
+  for (int k = 0; k < 8; ++k) {
+    const Vec3 v = centre + turn * Vec3(k & 1 ? half.x() : -half.x(), k & 2 ? half.y() : -half.y(), k & 4 ? half.z() : -half.z());
+    c[static_cast<size_t>(k)] = Vec3(std::round(v.x() * 1e6) / 1e6, std::round(v.y() * 1e6) / 1e6, std::round(v.z() * 1e6) / 1e6);
+  }
+  // Faces counter-clockwise from outside: -x (0 2 6 4), +x (1 5 7 3), -y (0 4 5 1), +y (2 3 7 6), -z (0 1 3 2), +z (4 6 7 5).
+  const int faces[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
+  ZoneTriangles box{"pod", {}};
+  for (const auto& f : faces) {
+    box.triangles.push_back({c[size_t(f[0])], c[size_t(f[1])], c[size_t(f[2])]});
+    box.triangles.push_back({c[size_t(f[0])], c[size_t(f[2])], c[size_t(f[3])]});
+  }
+  groups.push_back(box);
+  const CapsuleContactShape shape(groups);
+  REQUIRE(shape.zoneNames().back() == "pod");
+  const ContactQuery q = shape.query(centre + turn * Vec3(0, 0, 0.03));  // 2 cm above its +z face
+  CHECK(shape.zoneNames()[static_cast<size_t>(q.zone)] == "pod");
+  CHECK(q.distance_m == doctest::Approx(0.02).epsilon(1e-3));
+}
