@@ -85,7 +85,8 @@ Renderer::Renderer(int width, int height, const RendererAssets& assets) {
   requireFile(assets.capsule_mesh_path, "capsule mesh");
   requireFile(assets.font_path, "font");
   requireFile(assets.bold_font_path, "font");
-  const MeshAsset mesh = loadMesh(assets.capsule_mesh_path, SourceLoc{assets.capsule_mesh_path, 0, "mesh"});
+  const MeshAsset mesh =
+      loadMesh(assets.capsule_mesh_path, SourceLoc{assets.capsule_mesh_path, 0, "mesh"}, assets.capsule_mesh_placement);
   FpEnvironmentGuard fp;
   m_impl = std::make_unique<Impl>(width, height, assets, mesh);
 }

@@ -18,6 +18,7 @@
 #include "render/image.h"
 #include "render/run_label.h"
 #include "render/scene_parts.h"
+#include "scene/mesh_placement.h"
 #include "snapshot/snapshot.h"
 
 namespace chutesim::render {
@@ -34,6 +35,7 @@ inline constexpr double kInsetBelowFraction = 0.08;
 
 struct RendererAssets {
   std::string capsule_mesh_path;                  // e.g. <source>/assets/mesh/capsule.obj (required)
+  MeshPlacement capsule_mesh_placement;           // its coordinates in the structural frame (<mesh>)
   std::string font_path = kDefaultFontPath;       // HUD text
   std::string bold_font_path = kDefaultBoldFontPath;
   int msaa_samples = 4;                           // 0 or 1 renders without multisampling

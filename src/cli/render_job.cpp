@@ -15,6 +15,7 @@
 #include "cli/arguments.h"
 #include "cli/data_folder.h"
 #include "core/csv_reader.h"
+#include "core/input_error.h"
 #include "core/json_file.h"
 #include "core/number_format.h"
 #include "render/image.h"
@@ -41,8 +42,15 @@ std::string defaultFontPath() {
 }
 
 std::string meshPathFor(const ScenarioSpec& scene) {
-  return scene.vehicle.mesh.empty() ? dataPath("assets/mesh/capsule.obj") : scene.vehicle.mesh;
+  // A vehicle without a mesh is not drawn as the shipped capsule (issue 18: it would be another
+  // vehicle's picture).
+  if (scene.vehicle.mesh.empty()) {
+    throw InputError(scene.vehicle.loc, "<vehicle>: no <mesh>: a video draws the capsule's own surface, and this vehicle has none");
+  }
+  return scene.vehicle.mesh;
 }
+
+std::string shippedMeshPath() { return dataPath("assets/mesh/capsule.obj"); }
 
 RecordedRun flyForRender(const Model& model, std::uint64_t seed, const std::string& title, const std::string& case_text) {
   RunOptions options;
@@ -117,6 +125,7 @@ VideoReport renderVideo(const std::vector<RecordedRun>& runs, const VideoJob& jo
 
   render::RendererAssets assets;
   assets.capsule_mesh_path = job.mesh_path;
+  assets.capsule_mesh_placement = job.mesh_placement;
   assets.font_path = job.font_path;
   assets.msaa_samples = job.msaa;
   render::Renderer renderer(job.width, job.height, assets);

@@ -29,8 +29,10 @@ RecordedRun loadRecordedRun(const std::string& dir);
 // The HUD's font: CHUTESIM_FONT, else Debian's DejaVu Sans (fonts-dejavu-core).
 std::string defaultFontPath();
 
-// The capsule mesh of a scene: its <mesh>, else the shipped assets/mesh/capsule.obj.
+// The capsule mesh of a scene: its <mesh>; an InputError at the vehicle when it has none.
 std::string meshPathFor(const ScenarioSpec& scene);
+// The shipped capsule's mesh (assets/mesh/capsule.obj), for a recorded run, which does not name its own.
+std::string shippedMeshPath();
 
 struct VideoJob {
   std::string out;          // .mp4, or empty for PNG frames only
@@ -39,6 +41,7 @@ struct VideoJob {
   std::string camera = "chase";   // chase, side, wide, canopies (render::kCameraModeNames)
   double start_s = -1, end_s = -1;  // negative: around the release (see renderVideo)
   std::string mesh_path, font_path;
+  MeshPlacement mesh_placement;  // <mesh>'s unit, scale, axes and offset
   int msaa = 4;             // multisamples per pixel; 0 or 1: none (faster, jagged edges)
   std::function<void(long done, long total)> progress;  // after each frame (may be empty)
 };

@@ -113,6 +113,7 @@ int benchRender(const std::string& path, int width, int height, int msaa) {
   job.fps = 30;
   job.msaa = msaa;
   job.mesh_path = meshPathFor(model.scene);
+  job.mesh_placement = model.scene.vehicle.mesh_placement;
   job.font_path = defaultFontPath();
   job.start_s = std::max(0.0, run.label.release_time_s - 3.0);
   job.end_s = job.start_s + 10.0 - 1.0 / job.fps;

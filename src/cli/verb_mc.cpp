@@ -94,6 +94,9 @@ int verbMc(const Arguments& a) {
   const long worst = static_cast<long>(a.boundedValue("render-worst", 0, 0, 1000));
   const ScenarioSpec scene = readScenario(a.positional()[0]);
   if (o.resume && a.has("force")) throw UsageError{"--resume continues a folder, --force clears it: not both"};
+  if (worst > 0 && scene.vehicle.mesh.empty()) {
+    throw UsageError{"--render-worst draws the capsule's <mesh>, and the scene's vehicle has none"};
+  }
   if (scene.dispersions.empty()) {
     logWarning(a.positional()[0] + " has no <dispersion>: every case flies the same nominal scene (only the "
                "turbulence's random streams differ between cases)");
@@ -135,6 +138,7 @@ int verbMc(const Arguments& a) {
       VideoJob job;
       job.out = (out / "render" / ("case_" + std::to_string(m.case_index) + "_" + m.strategy + ".mp4")).string();
       job.mesh_path = meshPathFor(model.scene);
+      job.mesh_placement = model.scene.vehicle.mesh_placement;
       job.font_path = defaultFontPath();
       const std::vector<RecordedRun> runs = {
           flyForRender(model, mc::caseSeed(o.seed, static_cast<std::uint64_t>(m.case_index)), title)};

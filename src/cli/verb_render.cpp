@@ -124,7 +124,7 @@ int verbRender(const Arguments& a) {
     throw UsageError{"--end " + formatNumber(job.end_s) + " s comes before --start " + formatNumber(job.start_s) + " s"};
   }
   job.font_path = defaultFontPath();
-  job.mesh_path = meshPathFor(ScenarioSpec{});
+  job.mesh_path = shippedMeshPath();  // --from: a recorded run does not name its mesh yet (issue 18)
 
   std::vector<RecordedRun> runs;
   if (const auto from = a.value("from")) {
@@ -147,6 +147,7 @@ int verbRender(const Arguments& a) {
       case_text = std::to_string(index);
     }
     job.mesh_path = meshPathFor(scene);
+    job.mesh_placement = scene.vehicle.mesh_placement;
     std::vector<std::string> strategies;
     if (a.has("compare")) {
       if (!a.has("strategies")) throw UsageError{"--compare needs --strategies A,B"};

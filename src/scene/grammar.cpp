@@ -126,9 +126,18 @@ std::vector<ElementRule> buildRules() {
                     quantity("cmq_factor", D::kNone, "Scales the Cmq table.").def("1").ge(0)},
                    {}});
   rules.push_back({"mesh",
-                   "Capsule surface for contact and rendering (OBJ, STL, ... via assimp), structural frame, "
-                   "metres; OBJ groups become named zones.",
-                   {path("file", "Mesh file, relative to the file it is written in.").req()},
+                   "Capsule surface for contact and rendering (OBJ, STL, ... via assimp); its groups become the "
+                   "zones, named as the file names them. Placed in the structural frame by p = A (scale unit p_file) "
+                   "+ unit (x, y, z); its largest diameter about +x must be within 5 % of the reference length.",
+                   {path("file", "Mesh file, relative to the file it is written in.").req(),
+                    choice("unit", {"m", "cm", "mm", "in", "ft"}, "Length unit of the file's coordinates and of x, y, z.")
+                        .def("m"),
+                    quantity("scale", D::kNone, "Scales the file's coordinates.").def("1").gt(0),
+                    text("axes", "The structural axes the file's x, y and z become, e.g. \"-z x -y\" for a file "
+                                 "with its y up (a right-handed signed permutation).").def("x y z"),
+                    quantity("x", D::kNone, "The file's origin in the structural frame, in unit.").def("0"),
+                    quantity("y", D::kNone, "The file's origin in the structural frame, in unit.").def("0"),
+                    quantity("z", D::kNone, "The file's origin in the structural frame, in unit.").def("0")},
                    {}});
   rules.push_back({"parachute", "One parachute type; the number of canopies is the number of <attach> elements.",
                    {text("name", "Unique name, referred to by extracted_by and <failure>.").req(),

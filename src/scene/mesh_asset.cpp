@@ -4,6 +4,7 @@
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <algorithm>
 #include <cmath>
 
 #include "core/input_error.h"
@@ -41,7 +42,7 @@ void appendMesh(const aiMesh& mesh, MeshZone& zone, const std::string& path, con
 
 }  // namespace
 
-MeshAsset loadMesh(const std::string& path, const SourceLoc& where) {
+MeshAsset loadMesh(const std::string& path, const SourceLoc& where, const MeshPlacement& placement) {
   Assimp::Importer importer;
   // Keep one mesh per group: without this, PreTransformVertices joins meshes sharing a material
   // and the OBJ groups (zones) would be lost.
@@ -60,7 +61,20 @@ MeshAsset loadMesh(const std::string& path, const SourceLoc& where) {
   }
   std::erase_if(asset.zones, [](const MeshZone& z) { return z.triangles.empty(); });
   if (asset.zones.empty()) throw InputError(where, "cannot load mesh " + quotedInput(path, kQuotedPathChars) + ": it has no triangles");
+  if (!placement.identity()) {  // the shipped mesh is written in place: its vertices stay bit for bit
+    for (MeshZone& z : asset.zones) {
+      for (Vec3& v : z.vertices) v = placement.apply(v);
+    }
+  }
   return asset;
+}
+
+double meshDiameter(const MeshAsset& mesh) {
+  double widest = 0;
+  for (const MeshZone& z : mesh.zones) {
+    for (const Vec3& v : z.vertices) widest = std::max(widest, std::hypot(v.y(), v.z()));
+  }
+  return 2 * widest;
 }
 
 }  // namespace chutesim

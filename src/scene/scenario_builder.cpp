@@ -8,6 +8,7 @@
 #include "core/input_error.h"
 #include "core/number_format.h"
 #include "core/quoted_input.h"
+#include "core/units.h"
 #include "scene/attribute_value.h"
 #include "scene/quantity.h"
 #include "scene/scene_path.h"
@@ -63,6 +64,12 @@ VehicleSpec readVehicle(const ElementReader& v, ScenarioSources& sources) {
     const ElementReader m(*mesh);
     out.mesh = pathOf(m, "file");
     sources.mesh = m.where("file");
+    MeshPlacement& place = out.mesh_placement;
+    place.unit_m = lookupUnit(m.text("unit"))->toSi;  // one of the grammar's choices, all lengths
+    place.scale = m.number("scale");
+    const std::string wrong = parseMeshAxes(m.text("axes"), place.axes);
+    if (!wrong.empty()) throw InputError(m.where("axes"), "<mesh>: attribute 'axes': " + wrong);
+    place.offset_m = place.unit_m * Vec3(m.number("x"), m.number("y"), m.number("z"));
   }
   return out;
 }

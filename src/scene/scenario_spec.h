@@ -23,6 +23,7 @@
 #include "core/source_loc.h"
 #include "core/vec.h"
 #include "scene/dispersion_spec.h"
+#include "scene/mesh_placement.h"
 
 namespace chutesim {
 
@@ -32,6 +33,7 @@ struct VehicleSpec {
   Mat3 inertia_kgm2 = Vec3(24000.0, 21000.0, 20500.0).asDiagonal();  // about the CG, body axes
   CapsuleAeroSpec aero;  // tables, reference area and length, CG and moment reference point
   std::string mesh;      // mesh asset path (OBJ/STL/...), loaded with assimp; empty = none
+  MeshPlacement mesh_placement;  // the file's coordinates in the structural frame
   SourceLoc loc;
   const Vec3& cg() const { return aero.cg_m; }
 };

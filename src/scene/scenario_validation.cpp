@@ -1,5 +1,6 @@
 #include "scene/scenario_validation.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -7,6 +8,7 @@
 #include "core/input_error.h"
 #include "core/input_file.h"
 #include "core/number_format.h"
+#include "core/quoted_input.h"
 #include "scene/mesh_asset.h"
 
 namespace chutesim {
@@ -118,6 +120,9 @@ void checkReadable(const std::string& path, const SourceLoc& where, const std::s
   if (!in) throw InputError(where, "cannot read " + what + " '" + path + "' (missing or unreadable)");
 }
 
+// How far the mesh's largest diameter about +x may be from the reference length (a fraction).
+constexpr double kMeshDiameterTolerance = 0.05;
+
 void checkAssets(const ScenarioSpec& spec, const ScenarioSources& sources) {
   // The CSV contents are the aero module's to check (with its own file:line errors).
   checkReadable(spec.vehicle.aero.static_alpha_table, sources.static_alpha, "aero table static_alpha");
@@ -125,7 +130,17 @@ void checkAssets(const ScenarioSpec& spec, const ScenarioSources& sources) {
   checkReadable(spec.vehicle.aero.damping_table, sources.damping, "aero table damping");
   if (!spec.vehicle.mesh.empty()) {
     checkReadable(spec.vehicle.mesh, sources.mesh, "mesh", kMaxMeshFileBytes);
-    loadMesh(spec.vehicle.mesh, sources.mesh);
+    const MeshAsset mesh = loadMesh(spec.vehicle.mesh, sources.mesh, spec.vehicle.mesh_placement);
+    // A mesh in millimetres read as metres, or a capsule of another size: the contact shape and the
+    // picture would be that size, and the aero the reference's. Within 5 % (the shipped mesh is
+    // 5.02 m against 5.03 m) passes.
+    const double diameter = meshDiameter(mesh), reference = spec.vehicle.aero.reference_length_m;
+    if (!(std::abs(diameter / reference - 1.0) <= kMeshDiameterTolerance)) {
+      throw InputError(sources.mesh, "mesh " + quotedInput(spec.vehicle.mesh, kQuotedPathChars) + ": its largest diameter about +x is " +
+                                         peopleNumber(diameter) + " m, the vehicle's reference length " + peopleNumber(reference) +
+                                         " m (" + peopleNumber(100 * std::abs(diameter / reference - 1.0)) +
+                                         " % apart, more than 5 %): check <mesh> unit, scale and axes");
+    }
   }
 }
 

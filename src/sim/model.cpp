@@ -14,7 +14,7 @@ std::shared_ptr<const ContactShape> contactSurface(const ScenarioSpec& scene, co
   if (scene.vehicle.mesh.empty()) {
     throw InputError(where, "a riser <line> touches the capsule's surface: the vehicle needs a <mesh>");
   }
-  const MeshAsset mesh = loadMesh(scene.vehicle.mesh, where);
+  const MeshAsset mesh = loadMesh(scene.vehicle.mesh, where, scene.vehicle.mesh_placement);
   std::vector<ZoneTriangles> zones;
   for (const MeshZone& z : mesh.zones) zones.push_back(zoneTriangles(z.name, z.vertices, z.triangles));
   try {

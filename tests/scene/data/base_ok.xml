@@ -8,7 +8,7 @@
     <moment_reference x="1.00" y="0" z="0"/>
     <reference area="19.87" length="5.03"/>
     <aero static_alpha="static_alpha.csv" static_beta="static_beta.csv" damping="damping.csv"/>
-    <mesh file="box.obj"/>
+    <mesh file="box.obj" scale="2.2496"/>   <!-- 2.236 m across (its apex 1.118 m off +x): scaled to the 5.03 m reference length -->
   </vehicle>
   <parachute name="drogue" kind="drogue">
     <attach x="3.53" y="0.30" z="-1.85"/>
