@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/air_angles.h"
 #include "render/canopy_pose.h"
@@ -9,17 +10,19 @@
 namespace chutesim::render {
 namespace {
 
-constexpr double kCapsuleRadius_m = 3.3;   // a sphere about the CG holding the whole capsule
-constexpr double kChaseDistance_m = 22;    // the capsule (5 m) fills about a third of a 45 deg view
+// Distances in capsule radii R (CameraSpec::capsule_radius_m, the sphere about the CG holding the
+// capsule), so that every capsule is framed alike.
+constexpr double kChaseDistance_R = 8.1;     // the capsule fills about a third of a 45 deg view
 constexpr double kChaseElevation_deg = 18;
-constexpr double kSideDistance_m = 60;
+constexpr double kSideDistance_R = 22;
 constexpr double kSideElevation_deg = 4;
 constexpr double kWideElevation_deg = 12;
 constexpr double kWideAzimuthFromSouth_deg = 25;  // a little west of south, so mains do not line up
-// The canopies view: the eye 19 m from the capsule (its 5 m then fill about a quarter of the view's
+constexpr double kFramingMargin = 1.2;            // the capsule's sphere, widened for framing
+// The canopies view: the eye 7 R from the capsule (it then fills about a quarter of the view's
 // height), 0.45 of it back down the risers and 0.89 of it to the side (27 deg below the capsule as
 // seen along the risers), so the risers run up the view and the capsule shows its side.
-constexpr double kCanopiesDistance_m = 19;
+constexpr double kCanopiesDistance_R = 7;
 constexpr double kCanopiesBack = 0.45, kCanopiesSide = 0.89;
 constexpr double kCanopiesMaxFov_deg = 110;
 
@@ -100,10 +103,10 @@ bool placeCanopiesCamera(const Snapshot& snapshot, const CameraSpec& spec, Camer
   if (side.norm() < 1e-6) side = u.cross(chaseHeading(snapshot));
   if (side.norm() < 1e-6) side = u.cross(Vec3::UnitX());
   side.normalize();
-  const double d = spec.distance_m.value_or(kCanopiesDistance_m);
+  const double d = spec.distance_m.value_or(kCanopiesDistance_R * spec.capsule_radius_m);
   pose.eye_m = capsule - kCanopiesBack * d * u + kCanopiesSide * d * side;
   const Vec3 a = (capsule - pose.eye_m).normalized(), b = (cluster.c - pose.eye_m).normalized();
-  const double ang_c = std::asin(std::min(1.0, kCapsuleRadius_m / (capsule - pose.eye_m).norm()));
+  const double ang_c = std::asin(std::min(1.0, kFramingMargin * spec.capsule_radius_m / (capsule - pose.eye_m).norm()));
   const double ang_g = std::asin(std::min(1.0, cluster.r / (cluster.c - pose.eye_m).norm()));
   const double theta = std::acos(std::clamp(a.dot(b), -1.0, 1.0));
   // Tall enough for capsule to canopies with a tenth to spare, wide enough for the canopies.
@@ -122,6 +125,9 @@ bool placeCanopiesCamera(const Snapshot& snapshot, const CameraSpec& spec, Camer
 }
 
 CameraPose placeCamera(const Snapshot& snapshot, const CameraSpec& spec, double aspect) {
+  if (!std::isfinite(spec.capsule_radius_m) || spec.capsule_radius_m <= 0) {  // isfinite first: NaN < 0 would trap
+    throw std::invalid_argument("camera: the capsule's radius is not known (CameraSpec::capsule_radius_m)");
+  }
   CameraPose pose;
   pose.fov_y_rad = std::clamp(spec.fov_deg, 5.0, 120.0) * kDegToRad;
   pose.aspect = aspect > 0 ? aspect : 1.0;
@@ -129,7 +135,7 @@ CameraPose placeCamera(const Snapshot& snapshot, const CameraSpec& spec, double 
 
   switch (spec.mode) {
     case CameraMode::kSide: {
-      const double d = spec.distance_m.value_or(kSideDistance_m);
+      const double d = spec.distance_m.value_or(kSideDistance_R * spec.capsule_radius_m);
       pose.target_m = capsule;
       pose.eye_m = capsule + eyeOffset(Vec3::UnitY(), spec.elevation_deg.value_or(kSideElevation_deg), d);
       break;
@@ -138,14 +144,14 @@ CameraPose placeCamera(const Snapshot& snapshot, const CameraSpec& spec, double 
       if (placeCanopiesCamera(snapshot, spec, pose)) break;
       [[fallthrough]];  // no canopy out yet: the chase view
     case CameraMode::kChase: {
-      const double d = spec.distance_m.value_or(kChaseDistance_m);
+      const double d = spec.distance_m.value_or(kChaseDistance_R * spec.capsule_radius_m);
       pose.target_m = capsule;
       pose.eye_m = capsule + eyeOffset(chaseHeading(snapshot), spec.elevation_deg.value_or(kChaseElevation_deg), d);
       break;
     }
     case CameraMode::kWide: {
       // The sphere holding the capsule, the attached canopies and the riser ends.
-      std::vector<Ball> balls{{capsule, kCapsuleRadius_m}};
+      std::vector<Ball> balls{{capsule, kFramingMargin * spec.capsule_radius_m}};
       for (const Ball& b : attachedCanopies(snapshot)) balls.push_back(b);
       for (const auto& r : snapshot.risers) {
         if (!r.active) continue;
@@ -171,12 +177,12 @@ CameraPose placeCamera(const Snapshot& snapshot, const CameraSpec& spec, double 
   return pose;
 }
 
-double capsuleViewFraction(const Snapshot& snapshot, const CameraPose& pose) {
+double capsuleViewFraction(const Snapshot& snapshot, const CameraPose& pose, double capsule_radius_m) {
   const Vec3 rel = snapshot.capsule_position_m - pose.eye_m;
   const Vec3 f = (pose.target_m - pose.eye_m).normalized();
   const double depth = rel.dot(f);
-  if (!(depth > kCapsuleRadius_m)) return depth > 0 ? 1.0 : 0.0;
-  return kCapsuleRadius_m / (depth * std::tan(0.5 * pose.fov_y_rad));
+  if (!(depth > capsule_radius_m)) return depth > 0 ? 1.0 : 0.0;
+  return capsule_radius_m / (depth * std::tan(0.5 * pose.fov_y_rad));
 }
 
 Eigen::Matrix4d viewRotation(const CameraPose& pose) {

@@ -2,6 +2,7 @@
 // Camera modes and their placement: a pure function of one snapshot (no state carried between
 // frames), so any frame of a run can be rendered alone.
 #include <Eigen/Dense>
+#include <limits>
 #include <optional>
 #include <string_view>
 
@@ -37,9 +38,12 @@ inline std::optional<CameraMode> cameraModeNamed(std::string_view name) {
 
 struct CameraSpec {
   CameraMode mode = CameraMode::kChase;
+  // The radius of the sphere about the CG that holds the capsule (m), from its mesh (issue 18: the
+  // distances follow the vehicle). Required: placeCamera refuses a spec without it.
+  double capsule_radius_m = std::numeric_limits<double>::quiet_NaN();
   double fov_deg = 45;                  // vertical field of view (canopies: the least, widened to fit)
-  std::optional<double> distance_m;     // eye to target; default by mode (chase 22 m, side 60 m, wide:
-                                        // fitted; canopies: eye to capsule, 19 m)
+  std::optional<double> distance_m;     // eye to target; default by mode, in capsule radii R (chase
+                                        // 8.1 R, side 22 R, wide: fitted; canopies: eye to capsule, 7 R)
   std::optional<double> elevation_deg;  // eye above the target's horizontal plane; default by mode
 };
 
@@ -62,12 +66,13 @@ struct CameraPose {
   double far_m = 50000;
 };
 
-// Places the camera of `spec` for `snapshot` in a view of width/height `aspect`.
+// Places the camera of `spec` for `snapshot` in a view of width/height `aspect`; std::invalid_argument
+// when the spec has no capsule radius.
 CameraPose placeCamera(const Snapshot& snapshot, const CameraSpec& spec, double aspect);
 
 // The capsule's apparent diameter (its bounding sphere) as a fraction of the view's height; 0 when
 // it is behind the eye. The wide view of a main cluster shows it a few pixels tall (issue 17).
-double capsuleViewFraction(const Snapshot& snapshot, const CameraPose& pose);
+double capsuleViewFraction(const Snapshot& snapshot, const CameraPose& pose, double capsule_radius_m);
 
 // The view matrix relative to the eye (the eye is the origin: world positions are given as
 // world - eye, which keeps float precision far from the world origin), and the projection (GL clip).

@@ -211,7 +211,9 @@ PanelExtent drawStatePanel(Painter& p, const Snapshot& s, const RunLabel& label,
 }
 
 // Top-right: total AoA on a half dial, 0 deg on the left, 180 deg (heat shield forward) on the right.
-PanelExtent drawAoaDial(Painter& p, const Snapshot& s, int view_w, int size) {
+// The green band: the vehicle's heat-shield-forward attitudes between its hang under the drogues and
+// its free-flight trim (RunLabel), none when they are not known.
+PanelExtent drawAoaDial(Painter& p, const Snapshot& s, double band_low_deg, double band_high_deg, int view_w, int size) {
   const float pad = std::round(0.6f * static_cast<float>(size));
   const float r = std::round(4.2f * static_cast<float>(size));
   const float w = 2 * r + 3 * pad, h = r + 5.0f * static_cast<float>(size);
@@ -226,10 +228,11 @@ PanelExtent drawAoaDial(Painter& p, const Snapshot& s, int view_w, int size) {
   const auto screenAngle = [](double alpha_deg) { return kPi - std::clamp(alpha_deg, 0.0, 180.0) * kDegToRad; };
   const float r_in = r * 0.80f;
   p.arc(cx, cy, r_in, r, screenAngle(0), screenAngle(90), Rgba{0.80f, 0.14f, 0.10f, 0.95f});
-  p.arc(cx, cy, r_in, r, screenAngle(90), screenAngle(kHudTrimLow_deg), Rgba{0.45f, 0.48f, 0.52f, 0.95f});
-  p.arc(cx, cy, r_in * 0.92f, r * 1.04f, screenAngle(kHudTrimLow_deg), screenAngle(kHudTrimHigh_deg),
-        Rgba{0.20f, 0.80f, 0.32f, 1.0f});
-  p.arc(cx, cy, r_in, r, screenAngle(kHudTrimHigh_deg), screenAngle(180), Rgba{0.45f, 0.48f, 0.52f, 0.95f});
+  p.arc(cx, cy, r_in, r, screenAngle(90), screenAngle(180), Rgba{0.45f, 0.48f, 0.52f, 0.95f});
+  if (std::isfinite(band_low_deg) && std::isfinite(band_high_deg) && band_high_deg > band_low_deg) {
+    p.arc(cx, cy, r_in * 0.92f, r * 1.04f, screenAngle(band_low_deg), screenAngle(band_high_deg),
+          Rgba{0.20f, 0.80f, 0.32f, 1.0f});
+  }
   // Ticks every 30 deg; 90 deg long and labelled.
   for (int a = 0; a <= 180; a += 30) {
     const double t = screenAngle(a);
@@ -262,12 +265,12 @@ PanelExtent drawAoaDial(Painter& p, const Snapshot& s, int view_w, int size) {
 
 // Bottom-right: what the risers' colours mean: tension from 0 to the full-scale red, slack, and
 // contact with the capsule.
-void drawRiserLegend(Painter& p, int view_w, int view_h, int size) {
+void drawRiserLegend(Painter& p, double full_scale_N, int view_w, int view_h, int size) {
   const float fs = static_cast<float>(size);
   const float pad = std::round(0.6f * fs);
   const int small = std::max(5, static_cast<int>(std::lround(0.85 * size)));
   const float bar_w = std::round(8.0f * fs), bar_h = std::round(0.6f * fs);
-  const std::string full = format("%.0f kN", kRiserTensionFullScale_N / 1e3);
+  const std::string full = format("%.0f kN", full_scale_N / 1e3);
   const float w = bar_w + 2 * pad, h = std::round(5.0f * fs);
   const float left = static_cast<float>(view_w) - pad - w, top = static_cast<float>(view_h) - pad - h;
   p.rect(left, top, w, h, kPanel);
@@ -277,7 +280,7 @@ void drawRiserLegend(Painter& p, int view_w, int view_h, int size) {
   y += 0.5f * fs;
   constexpr int kSteps = 24;
   for (int i = 0; i < kSteps; ++i) {
-    const Vec3 c = riserTensionColor(kRiserTensionFullScale_N * (i + 0.5) / kSteps);
+    const Vec3 c = riserTensionColor(full_scale_N * (i + 0.5) / kSteps, full_scale_N);
     p.rect(x + bar_w * static_cast<float>(i) / kSteps, y, bar_w / kSteps + 0.5f, bar_h,
            Rgba{static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z()), 1.0f});
   }
@@ -403,8 +406,8 @@ void Hud::draw(const Snapshot& snapshot, const RunLabel& label, int view_width, 
   const int size = textSize(view_width, view_height);
   Painter painter(m_impl->atlas);
   const PanelExtent state = drawStatePanel(painter, snapshot, label, size);
-  drawRiserLegend(painter, view_width, view_height, size);
-  const PanelExtent dial = drawAoaDial(painter, snapshot, view_width, size);
+  drawRiserLegend(painter, label.tension_full_scale_N, view_width, view_height, size);
+  const PanelExtent dial = drawAoaDial(painter, snapshot, label.trim_band_low_deg, label.trim_band_high_deg, view_width, size);
   drawReleaseChips(painter, snapshot, label, view_height, size);
   if (snapshot.alpha_total_deg < 90) drawApexForward(painter, view_width, state, dial, size);
 

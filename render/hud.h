@@ -11,10 +11,6 @@
 
 namespace chutesim::render {
 
-// The dial's trim band (heat shield forward, the capsule's stable attitude under the drogues), deg.
-constexpr double kHudTrimLow_deg = 150;
-constexpr double kHudTrimHigh_deg = 170;
-
 class Hud {
  public:
   // Needs a current GL context; fonts as in FontAtlas (a missing file is a std::runtime_error).

@@ -87,8 +87,15 @@ Renderer::Renderer(int width, int height, const RendererAssets& assets) {
   requireFile(assets.bold_font_path, "font");
   const MeshAsset mesh =
       loadMesh(assets.capsule_mesh_path, SourceLoc{assets.capsule_mesh_path, 0, "mesh"}, assets.capsule_mesh_placement);
+  for (const MeshZone& z : mesh.zones) m_mesh_vertices.insert(m_mesh_vertices.end(), z.vertices.begin(), z.vertices.end());
   FpEnvironmentGuard fp;
   m_impl = std::make_unique<Impl>(width, height, assets, mesh);
+}
+
+double Renderer::capsuleRadius(const Vec3& cg_m) const {
+  double r2 = 0;
+  for (const Vec3& v : m_mesh_vertices) r2 = std::max(r2, (v - cg_m).squaredNorm());
+  return std::sqrt(r2);
 }
 
 Renderer::~Renderer() {
@@ -131,13 +138,14 @@ void Renderer::beginFrame() {
 
 namespace {
 
-// The inset's chase camera, closer than the chase view's 22 m: the capsule fills about half of it.
-constexpr double kInsetChaseDistance_m = 14;
+// The inset's chase camera, closer than the chase view's 8.1 capsule radii: the capsule fills about
+// half of it.
+constexpr double kInsetChaseDistance_R = 5.2;
 
 // Whether the view shows the capsule too small to read, and is large enough to hold an inset.
-bool showsSmallCapsule(const Snapshot& snapshot, const CameraPose& pose, int view_height_px) {
+bool showsSmallCapsule(const Snapshot& snapshot, const CameraPose& pose, double capsule_radius_m, int view_height_px) {
   if (view_height_px < 200) return false;
-  const double f = capsuleViewFraction(snapshot, pose);
+  const double f = capsuleViewFraction(snapshot, pose, capsule_radius_m);
   return f > 0 && f < kInsetBelowFraction;
 }
 
@@ -160,9 +168,9 @@ void Renderer::drawView(const Snapshot& snapshot, const RunLabel& label, const C
   glDepthMask(GL_TRUE);
   glClear(GL_DEPTH_BUFFER_BIT);
   const CameraPose pose = placeCamera(snapshot, camera, static_cast<double>(w) / h);
-  im.scene->draw(snapshot, pose, x0, gl_y, w, h, options.parts);
+  im.scene->draw(snapshot, pose, x0, gl_y, w, h, label.tension_full_scale_N, options.parts);
   if (options.hud) im.hud->draw(snapshot, label, w, h);
-  if (options.capsule_inset && showsSmallCapsule(snapshot, pose, h)) {
+  if (options.capsule_inset && showsSmallCapsule(snapshot, pose, camera.capsule_radius_m, h)) {
     // The inset: 28 % of the view's height, below the HUD's dial and above its legend, in a light
     // frame two pixels wide (a scissored clear), the chase camera inside.
     const int ih = static_cast<int>(std::lround(0.28 * h));
@@ -180,9 +188,10 @@ void Renderer::drawView(const Snapshot& snapshot, const RunLabel& label, const C
     glScissor(ix, gl_iy, iw, ih);
     glClear(GL_DEPTH_BUFFER_BIT);
     CameraSpec chase;
-    chase.distance_m = kInsetChaseDistance_m;
+    chase.capsule_radius_m = camera.capsule_radius_m;
+    chase.distance_m = kInsetChaseDistance_R * camera.capsule_radius_m;
     const CameraPose close = placeCamera(snapshot, chase, static_cast<double>(iw) / ih);
-    im.scene->draw(snapshot, close, ix, gl_iy, iw, ih, options.parts);
+    im.scene->draw(snapshot, close, ix, gl_iy, iw, ih, label.tension_full_scale_N, options.parts);
   }
   glDisable(GL_SCISSOR_TEST);
 }

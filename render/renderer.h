@@ -12,6 +12,7 @@
 // exceptions Mesa raises internally never trap the caller.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "render/camera.h"
 #include "render/font_atlas.h"
@@ -66,6 +67,9 @@ class Renderer {
 
   // The camera drawView uses for a snapshot in a viewport (for overlays and tests).
   static CameraPose cameraFor(const Snapshot& snapshot, const CameraSpec& camera, const Viewport& viewport);
+  // The radius of the sphere about `cg_m` (structural frame) that holds the capsule's mesh: what
+  // CameraSpec::capsule_radius_m wants.
+  double capsuleRadius(const Vec3& cg_m) const;
   // "renderer / version" of the GL implementation, and the MSAA samples in use.
   std::string glDescription() const;
   int msaaSamples() const;
@@ -73,6 +77,7 @@ class Renderer {
  private:
   struct Impl;
   std::unique_ptr<Impl> m_impl;
+  std::vector<Vec3> m_mesh_vertices;  // structural frame, m
 };
 
 }  // namespace chutesim::render

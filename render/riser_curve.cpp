@@ -1,12 +1,14 @@
 #include "render/riser_curve.h"
 
+#include "render/run_label.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace chutesim::render {
 
-Vec3 riserTensionColor(double tension_N) {
-  const double s = std::clamp(tension_N / kRiserTensionFullScale_N, 0.0, 1.0);
+Vec3 riserTensionColor(double tension_N, double full_scale_N) {
+  const double s = std::clamp(tension_N / full_scale_N, 0.0, 1.0);
   const Vec3 blue(0.15, 0.35, 1.0), yellow(1.0, 0.9, 0.1), red(0.95, 0.06, 0.04);
   return s < 0.5 ? Vec3(blue + (yellow - blue) * (2.0 * s)) : Vec3(yellow + (red - yellow) * (2.0 * s - 1.0));
 }
@@ -36,6 +38,15 @@ std::vector<Vec3> riserPolyline(const RiserSnapshot& riser, int segments) {
     points.push_back(a + chord * s + down * (4.0 * sag * s * (1.0 - s)));
   }
   return points;
+}
+
+double tensionFullScale(double peak_N) {
+  const double kn = std::max(peak_N / 1e3, 1.0);
+  const double decade = std::pow(10.0, std::floor(std::log10(kn)));
+  for (const double m : {1.0, 2.0, 5.0, 10.0}) {
+    if (m * decade >= kn * (1 - 1e-12)) return m * decade * 1e3;
+  }
+  return 10 * decade * 1e3;
 }
 
 }  // namespace chutesim::render

@@ -7,10 +7,8 @@
 
 namespace chutesim::render {
 
-constexpr double kRiserTensionFullScale_N = 150e3;  // red at and above this tension
-
-// Blue (no load) -> yellow (half scale) -> red (full scale), linear 0..1 RGB.
-Vec3 riserTensionColor(double tension_N);
+// Blue (no load) -> yellow (half scale) -> red (`full_scale_N` and above), linear 0..1 RGB.
+Vec3 riserTensionColor(double tension_N, double full_scale_N);
 // The colour of a slack riser.
 Vec3 slackRiserColor();
 // The colour of a riser line's segments that touch the capsule (issue 7): pure red, wider.

@@ -364,7 +364,7 @@ SceneRenderer::SceneRenderer(const MeshAsset& capsule) : m_impl(std::make_unique
 SceneRenderer::~SceneRenderer() = default;
 
 void SceneRenderer::draw(const Snapshot& snapshot, const CameraPose& camera, int gl_x, int gl_y, int view_width,
-                         int view_height, const SceneParts& parts) {
+                         int view_height, double tension_full_scale_N, const SceneParts& parts) {
   Impl& im = *m_impl;
   const Vec3 eye = camera.eye_m;
   const Eigen::Matrix4d view = viewRotation(camera);
@@ -492,7 +492,7 @@ void SceneRenderer::draw(const Snapshot& snapshot, const CameraPose& camera, int
         if ((b - a).squaredNorm() < 1e-12) continue;  // still in the bag
         const bool touching = riser.touching[j] || riser.touching[j + 1];
         const double tension = j < riser.segment_tension_N.size() ? riser.segment_tension_N[j] : 0.0;
-        const Vec3 colour = touching ? riserContactColor() : tension > 0 ? riserTensionColor(tension) : slackRiserColor();
+        const Vec3 colour = touching ? riserContactColor() : tension > 0 ? riserTensionColor(tension, tension_full_scale_N) : slackRiserColor();
         im.ribbon({a, b}, colour, touching ? 1.6 * riser_px : riser_px, pixel_angle);
       }
       continue;
@@ -500,7 +500,7 @@ void SceneRenderer::draw(const Snapshot& snapshot, const CameraPose& camera, int
     std::vector<Vec3> points = riserPolyline(riser);
     for (auto& p : points) p -= eye;
     const bool slack = !riser.taut;
-    im.ribbon(points, slack ? slackRiserColor() : riserTensionColor(riser.tension_N), riser_px, pixel_angle);
+    im.ribbon(points, slack ? slackRiserColor() : riserTensionColor(riser.tension_N, tension_full_scale_N), riser_px, pixel_angle);
   }
   if (!im.lines.empty()) {
     glDisable(GL_CULL_FACE);

@@ -21,8 +21,9 @@ class SceneRenderer {
 
   // Draws into the current GL viewport, a view of `view_width` x `view_height` px whose lower-left
   // corner is at (`gl_x`, `gl_y`) in GL (bottom-up) framebuffer pixels.
+  // Riser colours reach red at `tension_full_scale_N`.
   void draw(const Snapshot& snapshot, const CameraPose& camera, int gl_x, int gl_y, int view_width, int view_height,
-            const SceneParts& parts = {});
+            double tension_full_scale_N, const SceneParts& parts = {});
 
  private:
   struct Impl;

@@ -1,9 +1,11 @@
 #include "cli/arguments.h"
 
 #include <charconv>
+#include <limits>
 #include <iostream>
 
 #include "cli/suggestion.h"
+#include "core/number_format.h"
 #include "core/quoted_input.h"
 #include "chutesim/sdr/strategy_names.h"
 
@@ -69,6 +71,23 @@ unsigned long long Arguments::unsignedValue(const std::string& name, unsigned lo
     throw UsageError{"option --" + name + " wants a whole number, got " + quotedInput(*v)};
   }
   return out;
+}
+
+std::optional<double> Arguments::decimalValue(const std::string& name, double lo, double hi, const std::string& what) const {
+  const auto text = value(name);
+  if (!text) return std::nullopt;
+  double v = std::numeric_limits<double>::quiet_NaN();
+  try {
+    std::size_t used = 0;
+    v = std::stod(*text, &used);
+    if (used != text->size()) v = std::numeric_limits<double>::quiet_NaN();
+  } catch (const std::exception&) {
+  }
+  if (!(v >= lo && v <= hi)) {
+    throw UsageError{"--" + name + " wants " + what + " from " + peopleNumber(lo) + " to " + peopleNumber(hi) + ", got " +
+                     quotedInput(*text)};
+  }
+  return v;
 }
 
 long long Arguments::boundedValue(const std::string& name, long long fallback, long long lo, long long hi) const {

@@ -48,6 +48,9 @@ class Arguments {
   unsigned long long unsignedValue(const std::string& name, unsigned long long fallback) const;
   // The same, within [lo, hi] (a value outside is a UsageError naming the range, never a wrapped one).
   long long boundedValue(const std::string& name, long long fallback, long long lo, long long hi) const;
+  // A decimal option within [lo, hi], or nothing when absent; a malformed or outside value is a
+  // UsageError: "--NAME wants `what` from LO to HI, got 'text'".
+  std::optional<double> decimalValue(const std::string& name, double lo, double hi, const std::string& what) const;
 
  private:
   std::map<std::string, std::string> m_options;

@@ -52,6 +52,17 @@ std::string meshPathFor(const ScenarioSpec& scene) {
 
 std::string shippedMeshPath() { return dataPath("assets/mesh/capsule.obj"); }
 
+// The dial's green band: the total AoA between the hang under the drogues and the free-flight trim
+// (heat shield forward), or 2.5 deg either side of the trim without drogues.
+void setTrimBand(render::RunLabel& label, double trim_alpha_deg, double hang_alpha_deg) {
+  const auto total = [](double alpha_deg) { return 180.0 - std::abs(180.0 - std::fmod(alpha_deg + 360.0, 360.0)); };
+  if (!std::isfinite(trim_alpha_deg)) return;
+  const double trim = total(trim_alpha_deg);
+  const double hang = std::isfinite(hang_alpha_deg) ? total(hang_alpha_deg) : trim;
+  label.trim_band_low_deg = std::min(trim, hang) - (hang == trim ? 2.5 : 0.0);
+  label.trim_band_high_deg = std::min(180.0, std::max(trim, hang) + (hang == trim ? 2.5 : 0.0));
+}
+
 RecordedRun flyForRender(const Model& model, std::uint64_t seed, const std::string& title, const std::string& case_text) {
   RunOptions options;
   options.seed = seed;
@@ -72,6 +83,7 @@ RecordedRun flyForRender(const Model& model, std::uint64_t seed, const std::stri
   out.label.release_time_s = r.release_time_s;
   out.label.window_open_time_s = r.window_open_time_s;
   out.label.window_close_time_s = r.window_open_time_s >= 0 ? r.window_open_time_s + model.scene.sequence.window.length_s : -1;
+  setTrimBand(out.label, model.derived.trim_alpha_deg, model.derived.drogues > 0 ? model.derived.hang_alpha_deg : NAN);
   return out;
 }
 
@@ -88,6 +100,24 @@ RecordedRun loadRecordedRun(const std::string& dir) {
   out.label.window_open_time_s = jsonNumberField(f, "window_open_time_s", summary, true);
   if (!std::isfinite(out.label.release_time_s)) out.label.release_time_s = -1;
   if (!std::isfinite(out.label.window_open_time_s)) out.label.window_open_time_s = -1;
+  if (f.contains("vehicle") && f["vehicle"].is_object()) {
+    const Json& v = f["vehicle"];
+    const std::string where = summary + ": vehicle";
+    setTrimBand(out.label, jsonNumberField(v, "trim_alpha_deg", where, true), jsonNumberField(v, "hang_alpha_deg", where, true));
+    out.mesh_path = v.contains("mesh_file") ? jsonStringField(v, "mesh_file", where) : "";
+    MeshPlacement& place = out.mesh_placement;
+    place.unit_m = jsonNumberField(v, "mesh_unit_m", where);
+    place.scale = jsonNumberField(v, "mesh_scale", where);
+    const std::string wrong = parseMeshAxes(jsonStringField(v, "mesh_axes", where), place.axes);
+    if (!wrong.empty()) throw std::runtime_error(where + ": mesh_axes: " + wrong);
+    if (!v.contains("mesh_offset_m") || !v["mesh_offset_m"].is_array() || v["mesh_offset_m"].size() != 3) {
+      throw std::runtime_error(where + ": mesh_offset_m is not three numbers");
+    }
+    for (int i = 0; i < 3; ++i) {
+      if (!v["mesh_offset_m"][static_cast<size_t>(i)].is_number()) throw std::runtime_error(where + ": mesh_offset_m is not three numbers");
+      place.offset_m[i] = v["mesh_offset_m"][static_cast<size_t>(i)].get<double>();
+    }
+  }
   // The window's close is an event of the run.
   const std::string events = (fs::path(dir) / "events.csv").string();
   if (fs::exists(events)) {
@@ -131,10 +161,25 @@ VideoReport renderVideo(const std::vector<RecordedRun>& runs, const VideoJob& jo
   render::Renderer renderer(job.width, job.height, assets);
   render::CameraSpec camera;
   camera.mode = render::cameraModeNamed(job.camera).value_or(render::CameraMode::kChase);  // checked by the verb
+  camera.capsule_radius_m = renderer.capsuleRadius(runs.front().snapshots.front().capsule_cg_body_m);
+  if (job.distance_m > 0) camera.distance_m = job.distance_m;
+  // One riser colour scale for every view, from the largest tension any of them shows.
+  double peak_N = 0;
+  for (const RecordedRun& r : runs) {
+    for (const Snapshot& s : r.snapshots) {
+      for (const RiserSnapshot& riser : s.risers) peak_N = std::max(peak_N, riser.tension_N);
+    }
+  }
+  const double full_scale_N = render::tensionFullScale(peak_N);
   std::unique_ptr<render::VideoEncoder> video;
   if (!job.out.empty()) video = std::make_unique<render::VideoEncoder>(job.out, job.width, job.height, job.fps);
   if (!job.frames_dir.empty()) fs::create_directories(job.frames_dir);
 
+  std::vector<render::RunLabel> labels;
+  for (const RecordedRun& r : runs) {
+    labels.push_back(r.label);
+    labels.back().tension_full_scale_N = full_scale_N;
+  }
   std::vector<size_t> at(runs.size(), 0);  // each run's snapshot: the last at or before the frame's time
   const int n = static_cast<int>(runs.size());
   for (long k = 0; k < frames; ++k) {
@@ -145,7 +190,7 @@ VideoReport renderVideo(const std::vector<RecordedRun>& runs, const VideoJob& jo
       const std::vector<Snapshot>& s = runs[static_cast<size_t>(i)].snapshots;
       size_t& j = at[static_cast<size_t>(i)];
       while (j + 1 < s.size() && s[j + 1].t_s <= t + 1e-9) ++j;
-      renderer.drawView(s[j], runs[static_cast<size_t>(i)].label, camera, n == 1 ? renderer.fullFrame() : renderer.half(i));
+      renderer.drawView(s[j], labels[static_cast<size_t>(i)], camera, n == 1 ? renderer.fullFrame() : renderer.half(i));
     }
     const render::Image& image = renderer.endFrame();
     report.render_s += secondsSince(start);

@@ -16,6 +16,8 @@ namespace chutesim::cli {
 struct RecordedRun {
   std::vector<Snapshot> snapshots;  // in time order
   render::RunLabel label;
+  std::string mesh_path;            // a recorded run's vehicle mesh (summary.json), empty when unnamed
+  MeshPlacement mesh_placement;
 };
 
 // Flies `model` (its release strategy; the oracle as its best release) with snapshots at the
@@ -42,6 +44,7 @@ struct VideoJob {
   double start_s = -1, end_s = -1;  // negative: around the release (see renderVideo)
   std::string mesh_path, font_path;
   MeshPlacement mesh_placement;  // <mesh>'s unit, scale, axes and offset
+  double distance_m = 0;         // --distance: the camera's, when positive (else by mode, in capsule radii)
   int msaa = 4;             // multisamples per pixel; 0 or 1: none (faster, jagged edges)
   std::function<void(long done, long total)> progress;  // after each frame (may be empty)
 };

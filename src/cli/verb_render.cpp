@@ -17,6 +17,7 @@
 #include "core/quoted_input.h"
 #include "mc/campaign.h"
 #include "mc/dispersion.h"
+#include "core/log.h"
 #include "render/camera.h"
 #include "render/video_format.h"
 #include "scene/scenario_reader.h"
@@ -85,6 +86,7 @@ const VerbSpec kRenderVerb{
          {"height", "H", "frame height in pixels, even (default 720)"},
          {"fps", "F", "frames per second (default 30)"},
          {"msaa", "N", "antialiasing samples per pixel, 0 (none, about twice as fast) to 8 (default 4)"},
+         {"distance", "M", "the camera's distance in m (default by camera, in capsule radii: chase 8.1, side 22, canopies 7)"},
          {"camera", "chase|side|wide|canopies", "chase follows the capsule, side is a fixed side view, wide shows the whole cluster (with a close-up of the capsule when it is small), canopies looks up past the capsule at its canopies (default chase)"},
          {"start", "S", "first frame's time in s (default: 4 s before the window opens)"},
          {"end", "S", "last frame's time in s (default: 12 s after the release)"},
@@ -117,6 +119,7 @@ int verbRender(const Arguments& a) {
   if (!render::cameraModeNamed(job.camera)) {
     throw UsageError{"--camera must be chase, side, wide or canopies, got " + quotedInput(job.camera)};
   }
+  job.distance_m = a.decimalValue("distance", 1, 100000, "metres").value_or(0);
   job.start_s = seconds(a, "start");
   job.end_s = seconds(a, "end");
   // --end equal to --start is one frame, a still.
@@ -134,6 +137,12 @@ int verbRender(const Arguments& a) {
       if (a.has(flight)) throw UsageError{std::string("--from draws a recorded run; --") + flight + " would fly another"};
     }
     runs.push_back(loadRecordedRun(*from));
+    if (!runs.back().mesh_path.empty()) {
+      job.mesh_path = runs.back().mesh_path;
+      job.mesh_placement = runs.back().mesh_placement;
+    } else {  // a run folder from before summary.json named its vehicle
+      logWarning(*from + "/summary.json names no vehicle mesh: drawn with the shipped capsule");
+    }
   } else {
     if (a.positional().size() != 1) throw UsageError{"needs exactly one SCENE (or --from RUN_DIR)"};
     ScenarioSpec scene = readScenario(a.positional()[0]);

@@ -64,18 +64,7 @@ int verbRun(const Arguments& a) {
   if (const auto every = a.value("snapshot-every")) {
     if (!a.has("snapshots")) throw UsageError{"--snapshot-every needs --snapshots"};
     const double step = model.scene.integration.step_s;
-    double s = 0;
-    try {
-      std::size_t used = 0;
-      s = std::stod(*every, &used);
-      if (used != every->size()) s = -1;
-    } catch (const std::exception&) {
-      s = -1;
-    }
-    if (!(s >= step && s <= 10.0)) {
-      throw UsageError{"--snapshot-every wants seconds from one step (" + formatNumber(step) + " s) to 10 s, got " +
-                       quotedInput(*every)};
-    }
+    const double s = *a.decimalValue("snapshot-every", step, 10.0, "seconds (one step and up)");
     options.snapshot_every = static_cast<int>(std::lround(s / step));
   }
   const std::filesystem::path out = a.value("out").value_or("out/run");

@@ -14,6 +14,7 @@ struct MeshPlacement {
   double unit_m = 1.0;              // metres per unit of the file's coordinates (and of the offset)
   double scale = 1.0;               // times the coordinates
   Mat3 axes = Mat3::Identity();     // columns: the structural axis each of the file's x, y, z maps to
+  std::string axes_text = "x y z";  // as written in <mesh axes>
   Vec3 offset_m = Vec3::Zero();     // the file's origin in the structural frame
 
   Vec3 apply(const Vec3& file) const { return axes * (scale * unit_m * file) + offset_m; }

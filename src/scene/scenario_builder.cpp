@@ -67,7 +67,8 @@ VehicleSpec readVehicle(const ElementReader& v, ScenarioSources& sources) {
     MeshPlacement& place = out.mesh_placement;
     place.unit_m = lookupUnit(m.text("unit"))->toSi;  // one of the grammar's choices, all lengths
     place.scale = m.number("scale");
-    const std::string wrong = parseMeshAxes(m.text("axes"), place.axes);
+    place.axes_text = m.text("axes");
+    const std::string wrong = parseMeshAxes(place.axes_text, place.axes);
     if (!wrong.empty()) throw InputError(m.where("axes"), "<mesh>: attribute 'axes': " + wrong);
     place.offset_m = place.unit_m * Vec3(m.number("x"), m.number("y"), m.number("z"));
   }

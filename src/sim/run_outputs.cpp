@@ -66,6 +66,19 @@ std::string summaryJson(const CaseResult& r, const Model& m) {
     j += "  " + jsonQuoted(key) + ": " + value + (last ? "\n" : ",\n");
   };
   field("scene", jsonQuoted(m.scene.path));
+  {
+    // What a later `render --from` needs of the vehicle (issue 18): its mesh as placed, and the
+    // attitudes the HUD's dial marks (the hang under the drogues, the free-flight trim).
+    const VehicleSpec& v = m.scene.vehicle;
+    const MeshPlacement& p = v.mesh_placement;
+    std::error_code ec;
+    const std::string mesh = v.mesh.empty() ? "" : std::filesystem::absolute(v.mesh, ec).string();
+    field("vehicle", "{\"mesh_file\": " + jsonQuoted(mesh) + ", \"mesh_unit_m\": " + num(p.unit_m) + ", \"mesh_scale\": " +
+                         num(p.scale) + ", \"mesh_axes\": " + jsonQuoted(p.axes_text) + ", \"mesh_offset_m\": [" +
+                         num(p.offset_m.x()) + ", " + num(p.offset_m.y()) + ", " + num(p.offset_m.z()) +
+                         "], \"trim_alpha_deg\": " + num(m.derived.trim_alpha_deg) + ", \"hang_alpha_deg\": " +
+                         (m.derived.drogues > 0 ? num(m.derived.hang_alpha_deg) : std::string("null")) + "}");
+  }
   field("strategy", jsonQuoted(r.strategy));
   field("seed", std::to_string(r.seed));
   field("outcome", jsonQuoted(std::string(outcomeName(r.outcome))));

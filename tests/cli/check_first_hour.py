@@ -164,7 +164,7 @@ check(140 < float(row["initial.alpha_deg"]) < 190 and "initial.alpha" not in row
 JSON_UNITS = UNITS + ("hz", "N_per_m")
 JSON_PLAIN = {"cases", "n", "failed", "seed", "steps", "sdr_frames", "sdr_invalid_frames", "apex_forward_cases",
               "only_a_apex_forward", "only_b_apex_forward", "p_exact", "load_factor", "stage", "cases_per_point",
-              "riser_contact", "landed", "values", "count"}
+              "riser_contact", "landed", "values", "count", "mesh_scale"}
 
 
 def json_numbers(node, path=()):
@@ -208,6 +208,17 @@ with open(json_files["campaign summary.json"]) as f:
 lo, hi = strategy.get("apex_forward_ci95_pct", [None, None])
 check(lo is not None and 0 <= lo <= hi <= 100 and hi > 1 and "below_90_ci95" not in strategy,
       f"the campaign's 95 % interval is in percent: {strategy.get('apex_forward_ci95_pct')}")
+
+# A run names its vehicle for a later render --from (issue 18): the mesh as placed, the hang and the
+# trim the dial marks; render --distance is checked up front.
+with open(json_files["run summary.json"]) as f:
+    vehicle = json.load(f).get("vehicle", {})
+mesh = vehicle.get("mesh_file", "")
+check(os.path.isabs(mesh) and os.path.realpath(mesh) == os.path.realpath(os.path.join(source, "assets", "mesh", "capsule.obj"))
+      and vehicle.get("mesh_axes") == "x y z" and 160 < vehicle.get("trim_alpha_deg", 0) < 170
+      and 140 < (vehicle.get("hang_alpha_deg") or 0) < 150, f"summary.json names the vehicle: {vehicle}")
+r = run("render", nominal, "--out", os.path.join(work, "d.mp4"), "--distance", "0.5")
+check(refused(r, "--distance wants metres from 1 to 100000, got '0.5'"), "render --distance out of range: " + r.stderr.strip())
 
 # plot RUN_DIR: one run's figures and report, for a nominal and an apex-forward run.
 apex = os.path.join(source, "scenes", "stress", "apex_forward_bag_extraction.xml")

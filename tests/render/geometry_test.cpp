@@ -4,6 +4,7 @@
 #include "render/camera.h"
 #include "render/canopy_pose.h"
 #include "render/riser_curve.h"
+#include "render/run_label.h"
 #include "render_fixture.h"
 #include "check_near.h"
 
@@ -14,7 +15,7 @@ TEST_CASE("camera placement is a pure function of the snapshot") {
   for (const CameraModeName& m : kCameraModeNames) {
     CAPTURE(m.name);
     CHECK(cameraModeNamed(m.name) == m.mode);
-    CameraSpec spec;
+    CameraSpec spec = testCamera();
     spec.mode = m.mode;
     const CameraPose a = placeCamera(s, spec, 16.0 / 9.0), b = placeCamera(s, spec, 16.0 / 9.0);
     CHECK(a.eye_m == b.eye_m);
@@ -24,12 +25,14 @@ TEST_CASE("camera placement is a pure function of the snapshot") {
     if (m.mode != CameraMode::kCanopies) CHECK(a.eye_m.z() > s.capsule_position_m.z() - 1e-9);
   }
   CHECK_FALSE(cameraModeNamed("top"));
+  // No capsule radius, no camera (issue 18: the distances follow the vehicle, no capsule's default).
+  CHECK_THROWS_AS(placeCamera(s, CameraSpec{}, 16.0 / 9.0), std::invalid_argument);
   // Chase: the capsule projects to the middle of the view, 22 m away; heat-shield-forward descent
   // gives a velocity straight down.
   const Viewport vp{0, 0, 1280, 720};
-  const CameraPose chase = placeCamera(s, CameraSpec{}, vp.aspect());
+  const CameraPose chase = placeCamera(s, testCamera(), vp.aspect());
   CHECK_NEAR_VEC(capsuleVelocityDirection(s), -Vec3::UnitZ(), 1e-9);
-  CHECK((chase.eye_m - s.capsule_position_m).norm() == doctest::Approx(22));
+  CHECK((chase.eye_m - s.capsule_position_m).norm() == doctest::Approx(8.1 * kTestCapsuleRadius_m));  // 22 m for it
   const auto c = projectToPixel(chase, vp, s.capsule_position_m);
   REQUIRE(c);
   CHECK(c->x() == doctest::Approx(640).epsilon(1e-6));
@@ -37,7 +40,7 @@ TEST_CASE("camera placement is a pure function of the snapshot") {
   // Behind the eye: nothing.
   CHECK_FALSE(projectToPixel(chase, vp, chase.eye_m + (chase.eye_m - chase.target_m)));
   // Side: from the south, whatever the attitude.
-  CameraSpec side;
+  CameraSpec side = testCamera();
   side.mode = CameraMode::kSide;
   const CameraPose sp = placeCamera(apexForwardSnapshot(), side, vp.aspect());
   CHECK(sp.eye_m.y() < s.capsule_position_m.y() - 50);
@@ -50,7 +53,7 @@ TEST_CASE("the wide camera frames the capsule and every attached canopy") {
   far.label = "drogue_2";
   far.position_m = Vec3(30, 10, 1040);
   s.canopies.push_back(far);
-  CameraSpec spec;
+  CameraSpec spec = testCamera();
   spec.mode = CameraMode::kWide;
   const Viewport vp{0, 0, 640, 360};
   const CameraPose pose = placeCamera(s, spec, vp.aspect());
@@ -68,7 +71,7 @@ TEST_CASE("the wide camera frames the capsule and every attached canopy") {
 // inside it (the field of view widened to fit, a main cluster included), the eye below the capsule;
 // with no canopy out, the chase view.
 TEST_CASE("the canopies camera looks up past the capsule at its canopies") {
-  CameraSpec spec;
+  CameraSpec spec = testCamera();
   spec.mode = CameraMode::kCanopies;
   for (const Viewport vp : {Viewport{0, 0, 1280, 720}, Viewport{0, 0, 640, 720}}) {
     for (const Snapshot& s : {testSnapshot(), mainClusterSnapshot()}) {
@@ -94,13 +97,14 @@ TEST_CASE("the canopies camera looks up past the capsule at its canopies") {
       }
       CHECK(pose.fov_y_rad >= 45 * kDegToRad - 1e-12);
       CHECK(pose.fov_y_rad <= 110 * kDegToRad + 1e-12);
-      // The capsule large in view: a quarter of the height or more at the default 19 m.
-      CHECK(capsuleViewFraction(s, pose) > 0.15);
+      // The capsule large in view at the default 7 radii: its sphere an eighth of the height or more
+      // (the widest field of view, 110 deg, for the main cluster gives 0.148).
+      CHECK(capsuleViewFraction(s, pose, kTestCapsuleRadius_m) > 0.125);
     }
   }
   Snapshot bare = testSnapshot();
   bare.canopies.clear();
-  const CameraPose fallback = placeCamera(bare, spec, 16.0 / 9.0), chase = placeCamera(bare, CameraSpec{}, 16.0 / 9.0);
+  const CameraPose fallback = placeCamera(bare, spec, 16.0 / 9.0), chase = placeCamera(bare, testCamera(), 16.0 / 9.0);
   CHECK(fallback.eye_m == chase.eye_m);
   CHECK(fallback.target_m == chase.target_m);
 }
@@ -148,9 +152,16 @@ TEST_CASE("riser curve: straight when taut, a sag of the rest length when slack"
   CHECK_NEAR_VEC(p.front(), r.end_a_m, 1e-12);
   CHECK_NEAR_VEC(p.back(), r.end_b_m, 1e-12);
   // Colours: blue at no load, red at full scale and above.
-  CHECK(riserTensionColor(0).z() > 0.9);
-  CHECK(riserTensionColor(200e3).x() > 0.9);
-  CHECK(riserTensionColor(200e3).y() < 0.1);
+  CHECK(riserTensionColor(0, 150e3).z() > 0.9);
+  // The full scale follows the run's peak: the next 1, 2 or 5 times a power of ten kN.
+  CHECK(tensionFullScale(161e3) == 200e3);
+  CHECK(tensionFullScale(150e3) == 200e3);
+  CHECK(tensionFullScale(100e3) == 100e3);
+  CHECK(tensionFullScale(42e3) == 50e3);
+  CHECK(tensionFullScale(0.7e6) == 1e6);
+  CHECK(tensionFullScale(0) == 1e3);
+  CHECK(riserTensionColor(200e3, 150e3).x() > 0.9);
+  CHECK(riserTensionColor(200e3, 150e3).y() < 0.1);
 }
 
 }  // namespace chutesim::render::test

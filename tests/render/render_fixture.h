@@ -67,6 +67,8 @@ inline Snapshot apexForwardSnapshot() {
   return s;
 }
 
+// The shipped capsule's figures for the tests (a run takes them from its own vehicle): the dial's
+// band between the hang under the drogues (146 deg) and the trim (165 deg), risers red at 150 kN.
 inline RunLabel testLabel() {
   RunLabel l;
   l.strategy = "predictor";
@@ -74,7 +76,20 @@ inline RunLabel testLabel() {
   l.window_open_time_s = 100;
   l.window_close_time_s = 160;
   l.release_time_s = 120;
+  l.trim_band_low_deg = 146;
+  l.trim_band_high_deg = 165;
+  l.tension_full_scale_N = 150e3;
   return l;
+}
+
+// The shipped mesh's sphere about its CG holds it at 2.716 m.
+inline constexpr double kTestCapsuleRadius_m = 2.716;
+
+inline CameraSpec testCamera(CameraMode mode = CameraMode::kChase) {
+  CameraSpec c;
+  c.mode = mode;
+  c.capsule_radius_m = kTestCapsuleRadius_m;
+  return c;
 }
 
 inline std::string sourcePath(const std::string& relative) { return std::string(CHUTESIM_SOURCE_DIR) + "/" + relative; }
@@ -94,7 +109,7 @@ inline Renderer& sharedRenderer(int width, int height) {
 }
 
 inline Image renderOne(const Snapshot& s, const RunLabel& label, const ViewOptions& options = {},
-                       CameraSpec camera = {}, int width = 640, int height = 360) {
+                       CameraSpec camera = testCamera(), int width = 640, int height = 360) {
   Renderer& r = sharedRenderer(width, height);
   r.beginFrame();
   r.drawView(s, label, camera, r.fullFrame(), options);

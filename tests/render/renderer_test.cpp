@@ -92,7 +92,7 @@ TEST_CASE("apex forward: the marker moves to the other end of the capsule and th
   const Snapshot flipped = apexForwardSnapshot();
   // The side camera (fixed direction: from the south, level) sees the same side of both; the chase
   // camera would move with the velocity, which alpha = 20 deg tilts toward the south.
-  CameraSpec side;
+  CameraSpec side = testCamera();
   side.mode = CameraMode::kSide;
   side.distance_m = 22;
   side.elevation_deg = 0;
@@ -179,7 +179,7 @@ TEST_CASE("risers: taut and loaded is drawn red along its line, slack is a grey 
   const Snapshot taut = testSnapshot();
   const Viewport vp{0, 0, 640, 360};
   const Image im = renderOne(taut, label, bodiesOnly(false, false, true));
-  const CameraPose cam = Renderer::cameraFor(taut, CameraSpec{}, vp);
+  const CameraPose cam = Renderer::cameraFor(taut, testCamera(), vp);
   int inside = 0, red = 0;
   for (int i = 1; i < 40; ++i) {
     const Vec3 p = taut.risers[0].end_a_m + (taut.risers[0].end_b_m - taut.risers[0].end_a_m) * (i / 40.0);
@@ -198,7 +198,7 @@ TEST_CASE("risers: taut and loaded is drawn red along its line, slack is a grey 
   slack.risers[0].tension_N = 0;
   slack.canopies[0].position_m = slack.risers[0].end_b_m;
   const Image sl = renderOne(slack, label, bodiesOnly(false, false, true));
-  const CameraPose cam2 = Renderer::cameraFor(slack, CameraSpec{}, vp);
+  const CameraPose cam2 = Renderer::cameraFor(slack, testCamera(), vp);
   const std::vector<Vec3> curve = riserPolyline(slack.risers[0]);
   int inside2 = 0, grey = 0, reddish = 0;
   double max_offset_px = 0;
@@ -224,8 +224,8 @@ TEST_CASE("two views side by side fill their own halves") {
   Snapshot left = testSnapshot(), right = apexForwardSnapshot();
   left.risers[0].tension_N = right.risers[0].tension_N = 60e3;
   r.beginFrame();
-  r.drawView(left, testLabel(), CameraSpec{}, r.half(0));
-  CameraSpec wide;
+  r.drawView(left, testLabel(), testCamera(), r.half(0));
+  CameraSpec wide = testCamera();
   wide.mode = CameraMode::kWide;
   r.drawView(right, testLabel(), wide, r.half(1));
   const Image& im = r.endFrame();
@@ -264,14 +264,14 @@ TEST_CASE("camera modes frame each shot differently; a gallery on request") {
       {"canopies", CameraMode::kCanopies}};
   const Snapshot empty = testSnapshot();
   r.beginFrame();
-  r.drawView(empty, testLabel(), CameraSpec{}, r.fullFrame(), ViewOptions{.hud = false, .parts = {.capsule = false, .canopies = false, .risers = false}});
+  r.drawView(empty, testLabel(), testCamera(), r.fullFrame(), ViewOptions{.hud = false, .parts = {.capsule = false, .canopies = false, .risers = false}});
   const std::vector<std::uint8_t> background = r.endFrame().rgba;
   for (const auto& [name, snap] : shots) {
     std::vector<std::vector<std::uint8_t>> images;
     for (const auto& [mode_name, mode] : modes) {
       CAPTURE(name);
       CAPTURE(mode_name);
-      CameraSpec cam;
+      CameraSpec cam = testCamera();
       cam.mode = mode;
       r.beginFrame();
       r.drawView(snap, testLabel(), cam, r.fullFrame());
@@ -284,10 +284,10 @@ TEST_CASE("camera modes frame each shot differently; a gallery on request") {
   }
   if (!env) return;
   r.beginFrame();
-  CameraSpec wide;
+  CameraSpec wide = testCamera();
   wide.mode = CameraMode::kWide;
   r.drawView(mainClusterSnapshot(), testLabel(), wide, r.half(0));
-  r.drawView(apexForwardSnapshot(), testLabel(), CameraSpec{}, r.half(1));
+  r.drawView(apexForwardSnapshot(), testLabel(), testCamera(), r.half(1));
   writePng(r.endFrame(), std::string(env) + "/gallery_side_by_side.png");
 }
 
@@ -295,10 +295,10 @@ TEST_CASE("camera modes frame each shot differently; a gallery on request") {
 // drawn at the view's right edge, inside a light frame, and nothing else of the view changes.
 TEST_CASE("a capsule too small to read gets a close-up inset") {
   Renderer& r = sharedRenderer(640, 360);
-  CameraSpec wide;
+  CameraSpec wide = testCamera();
   wide.mode = CameraMode::kWide;
   const Snapshot mains = mainClusterSnapshot();
-  REQUIRE(capsuleViewFraction(mains, Renderer::cameraFor(mains, wide, r.fullFrame())) < kInsetBelowFraction);
+  REQUIRE(capsuleViewFraction(mains, Renderer::cameraFor(mains, wide, r.fullFrame()), kTestCapsuleRadius_m) < kInsetBelowFraction);
   r.beginFrame();
   ViewOptions without;
   without.capsule_inset = false;
@@ -332,7 +332,8 @@ TEST_CASE("a capsule too small to read gets a close-up inset") {
   CHECK(frame_light >= 2 * (iw + ih) * 2 * 9 / 10);  // the 2-px frame, all but its antialiased corners
   CHECK(capsule_grey > 300);
   // A capsule large in view (the chase camera) gets none.
-  CHECK(capsuleViewFraction(mains, Renderer::cameraFor(mains, CameraSpec{}, r.fullFrame())) > 0.3);
+  // (8.1 radii in a 45 deg view: 1 / (8.1 tan 22.5 deg) = 0.298 of the height)
+  CHECK(capsuleViewFraction(mains, Renderer::cameraFor(mains, testCamera(), r.fullFrame()), kTestCapsuleRadius_m) > 0.25);
 }
 
 }  // namespace chutesim::render::test
