@@ -60,7 +60,11 @@ int verbInfo(const Arguments& a) {
       std::cout << (first ? "" : ", ") << "\"" << r.key << "\": " << jsonNumber(r.value);
       first = false;
     }
-    std::cout << "}\n";
+    std::cout << ", \"defaults_taken\": [";
+    for (size_t i = 0; i < model.scene.defaults_taken.size(); ++i) {
+      std::cout << (i ? ", " : "") << jsonQuoted(model.scene.defaults_taken[i]);
+    }
+    std::cout << "]}\n";
     return 0;
   }
   std::cout << "chutesim info: " << model.scene.path << "\n";
@@ -69,6 +73,9 @@ int verbInfo(const Arguments& a) {
     std::snprintf(line, sizeof line, "  %-26s %12s   %s\n", r.key, peopleNumber(r.value).c_str(), r.what);
     std::cout << line;
   }
+  // What the scene did not say (issue 18): every grammar default it took, so that none is silent.
+  std::cout << "defaults taken (" << model.scene.defaults_taken.size() << ", from the grammar; scenes/README.md):\n";
+  for (const std::string& d : model.scene.defaults_taken) std::cout << "  " << d << "\n";
   return 0;
 }
 

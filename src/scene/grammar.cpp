@@ -73,7 +73,7 @@ std::vector<ElementRule> buildRules() {
                    {{"include", C::kList},
                     {"vehicle", C::kRequired},
                     {"parachute", C::kNamedRequired},
-                    {"sequence", C::kOptional},
+                    {"sequence", C::kRequired},
                     {"release", C::kOptional},
                     {"navigation", C::kOptional},
                     {"atmosphere", C::kOptional},
@@ -230,7 +230,7 @@ std::vector<ElementRule> buildRules() {
                         .def("0")
                         .ge(-500)
                         .le(5000)},
-                   {{"window", C::kOptional}}});
+                   {{"window", C::kRequired}}});
   rules.push_back({"window", "Release window: opens below open_altitude and no earlier than open_min_time.",
                    {quantity("open_altitude", D::kLength, "Opening altitude; below every drogue deploy altitude.").req().ge(0),
                     quantity("open_min_time", D::kTime, "Earliest opening after drogue mortar fire.").def("0").ge(0),

@@ -1,5 +1,6 @@
 #include "scene/scenario_reader.h"
 
+#include "scene/defaults_taken.h"
 #include "scene/grammar_check.h"
 #include "scene/include_merge.h"
 #include "scene/scenario_builder.h"
@@ -14,6 +15,7 @@ ScenarioSpec readMerged(XmlNode scene, const std::string& path) {
   BuiltScenario built = buildScenario(scene, path);
   validateScenario(built);
   built.spec.resolved_sha256 = resolvedSceneDigest(scene);
+  built.spec.defaults_taken = defaultsTaken(scene);
   return std::move(built.spec);
 }
 

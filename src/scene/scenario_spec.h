@@ -110,7 +110,8 @@ struct FailureSpec {
 };
 
 struct WindowSpec {
-  double open_altitude_m = 2438.4;     // 8000 ft: the window opens below this altitude...
+  double open_altitude_m = 0;          // the window opens below this altitude (a scene's <window> is
+                                       // required: no vehicle's 8000 ft by default)...
   double open_min_time_s = 0.0;        // ...and no earlier than this long after drogue mortar fire
   double length_s = 5.0;               // the window closes this long after it opened
   SourceLoc loc;
@@ -175,6 +176,8 @@ struct ScenarioSpec {
   // SHA-256 of the scene after includes and overrides are merged (scene/scene_digest.h): what it
   // says, not where it was written, so the same scene from another folder has the same digest.
   std::string resolved_sha256;
+  // The grammar's defaults the scene took, "sequence/window length = 5" (scene/defaults_taken.h).
+  std::vector<std::string> defaults_taken;
   std::string title;
   VehicleSpec vehicle;
   std::vector<ParachuteSpec> parachutes;

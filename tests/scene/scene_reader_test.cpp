@@ -1,5 +1,7 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
+
 #include "scene/scenario_reader.h"
 #include "scene_test_support.h"
 
@@ -243,4 +245,20 @@ TEST_CASE("scene: absent assets are reported at the attribute that names them") 
   const auto bad_mesh = overrideError("<vehicle><mesh file=\"not_a_mesh.obj\"/></vehicle>");
   REQUIRE(bad_mesh.has_value());
   CHECK(bad_mesh->message().find("cannot load mesh") != std::string::npos);
+}
+
+// No silent defaults (issue 18): the scene records every grammar default it took, attribute by
+// attribute and element by element, for `chutesim info` to list; what the scene writes is not there.
+TEST_CASE("scene: the defaults taken are listed, what the scene writes is not") {
+  const ScenarioSpec s = readScenario(dataPath("base_ok.xml"));
+  const auto has = [&](const std::string& line) {
+    return std::find(s.defaults_taken.begin(), s.defaults_taken.end(), line) != s.defaults_taken.end();
+  };
+  CHECK(has("sequence/window length = 5"));
+  CHECK(has("vehicle[capsule]/mesh unit = m"));
+  CHECK(has("gravity (absent: its defaults)"));
+  CHECK_FALSE(has("integration (absent: its defaults)"));  // base_ok writes <integration>
+  CHECK_FALSE(has("vehicle[capsule]/mesh scale = 1"));     // base_ok writes its scale
+  const ScenarioSpec t = readOverride("<sequence><window open_altitude=\"2438.4\" length=\"4 s\"/></sequence>");
+  CHECK(std::find(t.defaults_taken.begin(), t.defaults_taken.end(), "sequence/window length = 5") == t.defaults_taken.end());
 }
