@@ -103,6 +103,7 @@ RecordedRun loadRecordedRun(const std::string& dir) {
   if (f.contains("vehicle") && f["vehicle"].is_object()) {
     const Json& v = f["vehicle"];
     const std::string where = summary + ": vehicle";
+    out.vehicle_named = true;
     setTrimBand(out.label, jsonNumberField(v, "trim_alpha_deg", where, true), jsonNumberField(v, "hang_alpha_deg", where, true));
     out.mesh_path = v.contains("mesh_file") ? jsonStringField(v, "mesh_file", where) : "";
     MeshPlacement& place = out.mesh_placement;

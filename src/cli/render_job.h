@@ -16,7 +16,8 @@ namespace chutesim::cli {
 struct RecordedRun {
   std::vector<Snapshot> snapshots;  // in time order
   render::RunLabel label;
-  std::string mesh_path;            // a recorded run's vehicle mesh (summary.json), empty when unnamed
+  bool vehicle_named = false;       // a recorded run's summary.json names its vehicle (since 0.3)
+  std::string mesh_path;            // ... and its mesh, empty for a vehicle without one
   MeshPlacement mesh_placement;
 };
 

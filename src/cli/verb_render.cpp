@@ -137,11 +137,14 @@ int verbRender(const Arguments& a) {
       if (a.has(flight)) throw UsageError{std::string("--from draws a recorded run; --") + flight + " would fly another"};
     }
     runs.push_back(loadRecordedRun(*from));
-    if (!runs.back().mesh_path.empty()) {
+    if (runs.back().vehicle_named) {
+      if (runs.back().mesh_path.empty()) {
+        throw UsageError{*from + ": the recorded vehicle has no <mesh>: a video draws the capsule's own surface"};
+      }
       job.mesh_path = runs.back().mesh_path;
       job.mesh_placement = runs.back().mesh_placement;
     } else {  // a run folder from before summary.json named its vehicle
-      logWarning(*from + "/summary.json names no vehicle mesh: drawn with the shipped capsule");
+      logWarning(*from + "/summary.json names no vehicle: drawn with the shipped capsule");
     }
   } else {
     if (a.positional().size() != 1) throw UsageError{"needs exactly one SCENE (or --from RUN_DIR)"};

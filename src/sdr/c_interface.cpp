@@ -1,7 +1,6 @@
 // The C interface of chutesim/sdr.h: a handle owns one strategy built by the factory; a step
 // converts the plain structs and calls it. Nothing here allocates after chutesim_sdr_create, and no
 // exception leaves it (the strategies throw none; creation catches allocation failure).
-#include <cmath>
 #include <cstring>
 
 #include "chutesim/sdr.h"
