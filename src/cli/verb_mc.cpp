@@ -114,8 +114,9 @@ int verbMc(const Arguments& a) {
   const mc::CampaignSummary summary = mc::summarizeCases((out / "cases.csv").string());
   writeAtomically((out / "summary.json").string(), mc::summaryJson(summary));
   std::cout << "chutesim mc: " << a.positional()[0] << "  shard " << o.shard_index << "/" << o.shard_count << ", "
-            << report.cases_in_shard << " cases x " << o.strategies.size() << " strategies; " << report.rows_written
-            << " rows flown, " << report.rows_resumed << " resumed, " << report.failures << " failed\n";
+            << counted(report.cases_in_shard, "case") << " x " << counted(static_cast<long long>(o.strategies.size()), "strategy", "strategies")
+            << "; " << counted(report.rows_written, "row") << " flown, " << report.rows_resumed << " resumed, "
+            << report.failures << " failed\n";
   mc::printSummary(summary, std::cout);
 
   // The worst rows (lowest min total AoA, the oracle aside), each flown again as the campaign flew it

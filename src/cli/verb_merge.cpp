@@ -13,6 +13,7 @@
 #include "core/csv_reader.h"
 #include "core/folder_lock.h"
 #include "core/input_error.h"
+#include "core/number_format.h"
 #include "core/output_file.h"
 #include "core/quoted_input.h"
 #include "mc/campaign_files.h"
@@ -131,7 +132,7 @@ int verbMerge(const Arguments& a) {
   const mc::CampaignSummary summary = mc::summarizeCases((fs::path(*out_dir) / "cases.csv").string());
   writeAtomically((fs::path(*out_dir) / "summary.json").string(), mc::summaryJson(summary));
   std::cout << "chutesim merge: " << a.positional().size() << " folders, " << rows.size() << " rows, " << expected
-            << " cases x " << strategies.size() << " strategies\n";
+            << " cases x " << counted(static_cast<long long>(strategies.size()), "strategy", "strategies") << "\n";
   mc::printSummary(summary, std::cout);
   if (!gaps.empty()) {
     std::cerr << "chutesim merge: " << gaps.size() << " missing (case strategy):";

@@ -20,6 +20,7 @@
 #include "cli/progress_bar.h"
 #include "cli/verbs.h"
 #include "core/folder_lock.h"
+#include "core/number_format.h"
 #include "mc/stress_sweep.h"
 #include "scene/scenario_reader.h"
 
@@ -87,13 +88,13 @@ int verbStress(const Arguments& a) {
   }
   bar.finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cout << "chutesim stress: " << a.positional()[0] << "  " << report.points << " grid point"
-            << (report.points == 1 ? "" : "s") << " x " << o.cases_per_point << (o.cases_per_point == 1 ? " case" : " cases")
-            << " at " << o.event << "; " << report.runs_written << " runs flown, " << report.runs_resumed
+  std::cout << "chutesim stress: " << a.positional()[0] << "  " << counted(report.points, "grid point") << " x "
+            << counted(o.cases_per_point, "case") << " at " << o.event << "; " << counted(report.runs_written, "run")
+            << " flown, " << report.runs_resumed
             << " resumed, " << report.failures << " failed\n";
   char line[200];
-  std::snprintf(line, sizeof line, "  %.1f s wall on %d threads, %.2f runs/s, %.2f us per physics step per thread\n", wall,
-                o.threads, static_cast<double>(report.runs_written) / std::max(wall, 1e-9),
+  std::snprintf(line, sizeof line, "  %.1f s wall on %d thread%s, %.2f runs/s, %.2f us per physics step per thread\n", wall,
+                o.threads, o.threads == 1 ? "" : "s", static_cast<double>(report.runs_written) / std::max(wall, 1e-9),
                 report.steps > 0 ? 1e6 * wall * o.threads / static_cast<double>(report.steps) : 0.0);
   std::cout << line;
   const std::filesystem::path out(o.out_dir);

@@ -47,4 +47,8 @@ std::string peopleNumber(double value) {
   return std::string(buf) == "-0" ? "0" : buf;
 }
 
+std::string counted(long long n, const std::string& noun, const std::string& plural) {
+  return std::to_string(n) + " " + (n == 1 ? noun : plural.empty() ? noun + "s" : plural);
+}
+
 }  // namespace chutesim

@@ -13,5 +13,7 @@ std::string formatNumber(double value);
 // "2.0000"), else four significant figures at most, without an exponent or trailing zeros
 // ("165.2", "0.2947", "2438", "0.000123", "5.1" not "5.100"); NaN and infinities as formatNumber.
 std::string peopleNumber(double value);
+// A count for people with its noun: "1 case", "2 cases" (`plural` when not the noun and an s).
+std::string counted(long long n, const std::string& noun, const std::string& plural = "");
 
 }  // namespace chutesim

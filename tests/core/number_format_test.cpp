@@ -27,4 +27,12 @@ TEST_CASE("a number for people: whole numbers whole, else four figures at most, 
   CHECK(peopleNumber(std::numeric_limits<double>::quiet_NaN()) == formatNumber(std::nan("")));
 }
 
+TEST_CASE("a count for people takes its noun's number") {
+  CHECK(counted(1, "case") == "1 case");
+  CHECK(counted(2, "case") == "2 cases");
+  CHECK(counted(0, "thread") == "0 threads");
+  CHECK(counted(1, "strategy", "strategies") == "1 strategy");
+  CHECK(counted(4, "strategy", "strategies") == "4 strategies");
+}
+
 }  // namespace chutesim::test
