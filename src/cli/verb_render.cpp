@@ -31,16 +31,7 @@ int dimension(const Arguments& a, const std::string& name, int fallback, int lo,
 }
 
 double seconds(const Arguments& a, const std::string& name) {
-  const auto v = a.value(name);
-  if (!v) return -1;
-  try {
-    size_t used = 0;
-    const double s = std::stod(*v, &used);
-    if (used != v->size() || !(s >= 0)) throw std::invalid_argument(*v);
-    return s;
-  } catch (const std::exception&) {
-    throw UsageError{"--" + name + " wants a time in seconds, got '" + *v + "'"};
-  }
+  return a.decimalValue(name, 0, 1e9, "a time in seconds").value_or(-1);
 }
 
 // The video's path, checked before anything is flown: a container its extension names, in a

@@ -124,9 +124,11 @@ std::vector<Vec2> convexHullClockwise(std::vector<Vec2> points) {
   return hull;
 }
 
-// The profile of `points` closed along the axis (from their lowest to their highest x): its
-// clockwise hull, and how deep the deepest point lies inside it (0 for a convex profile).
+// The profile of `points` closed along the axis (from their lowest to their highest x): the points
+// with the axis's two, their clockwise hull, and how deep the deepest point lies inside it (0 for a
+// convex profile).
 struct Profile {
+  std::vector<Vec2> points;
   std::vector<Vec2> polygon;
   double hollow_m = 0;
 };
@@ -149,7 +151,15 @@ Profile closedProfile(std::vector<Vec2> points) {
     }
     p.hollow_m = std::max(p.hollow_m, -outside);
   }
+  p.points = std::move(points);
   return p;
+}
+
+// The distance from p to the nearest of the group's triangles.
+double distanceTo(const ZoneTriangles& g, const Vec3& p) {
+  double best = 1e300;
+  for (const auto& t : g.triangles) best = std::min(best, (p - closestPointOnTriangle(p, t[0], t[1], t[2])).norm());
+  return best;
 }
 
 }  // namespace
@@ -211,11 +221,13 @@ CapsuleContactShape::CapsuleContactShape(const std::vector<ZoneTriangles>& group
   std::map<std::string, int> zone_of;  // mesh group -> zone, for the profile's edges
   for (size_t z = 0; z < m_zone_names.size(); ++z) zone_of[m_zone_names[z]] = static_cast<int>(z);
   std::vector<const ZoneTriangles*> solids;
+  std::vector<Profile> piece_profiles;  // of the revolved groups alone
+  for (const auto& piece : pieces) piece_profiles.push_back(closedProfile(profilePoints(piece)));
   for (const ZoneTriangles* g : others) {
     const std::vector<Vec2> points = profilePoints({g});
     int on_piece = -1;
     for (size_t k = 0; k < pieces.size() && on_piece < 0; ++k) {
-      const Profile hull = closedProfile(profilePoints(pieces[k]));
+      const Profile& hull = piece_profiles[k];
       bool on = true;
       for (const Vec2& v : points) {
         double d = 1e300;
@@ -238,8 +250,7 @@ CapsuleContactShape::CapsuleContactShape(const std::vector<ZoneTriangles>& group
     int best = zone_of[pieces[static_cast<size_t>(on_piece)].front()->name];
     double best_d = 1e300;
     for (const ZoneTriangles* r : pieces[static_cast<size_t>(on_piece)]) {
-      const CapsuleZones one(std::vector<ZoneTriangles>(1, *r));
-      const double d = one.nearest(v).distance_m;
+      const double d = distanceTo(*r, v);
       if (d < best_d) {
         best_d = d;
         best = zone_of[r->name];
@@ -314,18 +325,9 @@ CapsuleContactShape::CapsuleContactShape(const std::vector<ZoneTriangles>& group
 std::vector<CapsuleContactShape::Vec2> CapsuleContactShape::addRevolvedPiece(
     const std::vector<const ZoneTriangles*>& groups, const std::string& what, const CapsuleZones& hull,
     const std::vector<int>& hull_zone, double azimuth_rad) {
-  std::vector<Vec2> points;
-  for (const ZoneTriangles* g : groups) {
-    for (const auto& t : g->triangles) {
-      for (const Vec3& v : t) points.push_back(halfPlane(v));
-    }
-  }
-  const auto [x_lo, x_hi] = std::minmax_element(points.begin(), points.end(),
-                                                [](const Vec2& a, const Vec2& b) { return a.x() < b.x(); });
-  const Vec2 axis_lo(x_lo->x(), 0), axis_hi(x_hi->x(), 0);
-  points.push_back(axis_lo);
-  points.push_back(axis_hi);
-  const std::vector<Vec2> polygon = convexHullClockwise(points);
+  const Profile profile = closedProfile(profilePoints(groups));
+  const std::vector<Vec2>& points = profile.points;
+  const std::vector<Vec2>& polygon = profile.polygon;
   double area2 = 0;
   for (size_t i = 0; i < polygon.size(); ++i) area2 += cross2(polygon[i], polygon[(i + 1) % polygon.size()]);
   if (polygon.size() < 3 || !(-area2 > kCollinear_m)) {  // clockwise: negative area
@@ -384,16 +386,10 @@ std::vector<CapsuleContactShape::Vec2> CapsuleContactShape::addRevolvedPiece(
   }
   piece.end_edge = m_edges.size();
   // On a convex profile every vertex of the surface lies on the hull; one inside it means the
-  // hull would fill in a hollow of the mesh.
-  double hollow = 0;
-  for (const Vec2& v : points) {
-    double outside = -1e300;
-    for (const Line& l : piece.lines) outside = std::max(outside, l.n.dot(v) - l.offset);
-    hollow = std::max(hollow, -outside);
-  }
-  if (hollow > kOnHull_m) {
+  // hull would fill in a hollow of the mesh (a patch that does not lie on its shell).
+  if (profile.hollow_m > kOnHull_m) {
     throw std::invalid_argument("capsule contact shape: the profile of " + what + " is not convex (a vertex lies " +
-                                std::to_string(hollow) + " m inside its hull)");
+                                std::to_string(profile.hollow_m) + " m inside its hull)");
   }
   if (piece.end_edge == piece.first_edge) {
     throw std::invalid_argument("capsule contact shape: no profile edge of " + what + " lies on the mesh");
