@@ -3,8 +3,6 @@
 #include "core/number_format.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "core/air_angles.h"
 #include "core/input_error.h"
@@ -168,24 +166,6 @@ void checkSpec(const CapsuleAeroSpec& spec) {
     if (!std::isfinite(factor)) throw InputError(spec.loc, "aero coefficient factors must be finite");
   }
 }
-// Whether the CSV's header (its first line that is not a # comment) names `column`. A file that
-// cannot be read says no here; GridTable::load then reports it.
-bool headerHasColumn(const std::string& path, const std::string& column) {
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    std::stringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) {
-      const auto first = cell.find_first_not_of(" \t");
-      const auto last = cell.find_last_not_of(" \t");
-      if (first != std::string::npos && cell.substr(first, last - first + 1) == column) return true;
-    }
-    return false;
-  }
-  return false;
-}
 }  // namespace
 
 CapsuleAero CapsuleAero::load(const CapsuleAeroSpec& spec) {
@@ -196,11 +176,7 @@ CapsuleAero CapsuleAero::load(const CapsuleAeroSpec& spec) {
   aero.m_alpha = GridTable::load(spec.static_alpha_table, {"alpha_deg", "mach"}, alpha_values);
   aero.m_beta = GridTable::load(spec.static_beta_table, {"beta_deg", "mach"}, {"CY", "Cn"});
   // The damping table may depend on Mach (issue 18): its header says so with a mach column.
-  aero.m_damping_by_mach = headerHasColumn(spec.damping_table, "mach");
-  aero.m_damping = GridTable::load(spec.damping_table,
-                                   aero.m_damping_by_mach ? std::vector<std::string>{"alpha_total_deg", "mach"}
-                                                          : std::vector<std::string>{"alpha_total_deg"},
-                                   {"Cmq"});
+  aero.m_damping = GridTable::load(spec.damping_table, {"alpha_total_deg"}, {"Cmq"}, "mach");
 
   checkPeriodicRows(aero.m_alpha, alpha_values);
   aero.m_alpha.setPeriodic(kAlphaPeriodDeg);
@@ -341,7 +317,8 @@ double CapsuleAero::cnAboutCg(double beta_rad, double mach) const {
 
 double CapsuleAero::cmq(double alpha_total_rad, double mach) const {
   const double deg = alpha_total_rad * kRadToDeg;
-  return m_spec.cmq_factor * (m_damping_by_mach ? m_damping.eval(kCmq, deg, mach) : m_damping.eval(kCmq, deg));
+  // A table without a mach column (GridTable's optional axis) ignores `mach`.
+  return m_spec.cmq_factor * m_damping.eval(kCmq, deg, mach);
 }
 
 }  // namespace chutesim

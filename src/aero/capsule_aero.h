@@ -114,7 +114,6 @@ class CapsuleAero {
   GridTable m_alpha;
   GridTable m_beta;
   GridTable m_damping;
-  bool m_damping_by_mach = false;  // damping.csv has a mach column
   WarnOnce m_mach_above_tables;
 
   // Static force F / (q S) and MRP moment M_mrp / (q S c) in body axes for the unit air-relative velocity

@@ -65,13 +65,15 @@ std::string quoted(std::string_view s) { return quotedInput(s); }
 }  // namespace
 
 GridTable GridTable::load(const std::string& path, const std::vector<std::string>& axes,
-                          const std::vector<std::string>& values) {
-  return parse(readInputFile(path, SourceLoc{}, "table file", kMaxTableFileBytes), path, axes, values);
+                          const std::vector<std::string>& values, const std::string& optional_axis) {
+  return parse(readInputFile(path, SourceLoc{}, "table file", kMaxTableFileBytes), path, axes, values,
+               optional_axis);
 }
 
-GridTable GridTable::parse(const std::string& text, const std::string& name,
-                           const std::vector<std::string>& axes, const std::vector<std::string>& values) {
+GridTable GridTable::parse(const std::string& text, const std::string& name, std::vector<std::string> axes,
+                           const std::vector<std::string>& values, const std::string& optional_axis) {
   assert(axes.size() == 1 || axes.size() == 2);
+  assert(optional_axis.empty() || axes.size() == 1);
   // Header and data rows; '#' comment lines and blank lines are skipped but keep their line numbers.
   std::vector<std::string_view> header;
   int header_line = 0;
@@ -94,6 +96,11 @@ GridTable GridTable::parse(const std::string& text, const std::string& name,
     if (header_line == 0) {
       header_line = line_no;
       header = fields;
+      if (!optional_axis.empty() && std::find(header.begin(), header.end(), optional_axis) != header.end()) {
+        axes.push_back(optional_axis);
+        wanted.insert(wanted.begin() + 1, optional_axis);
+        source.push_back(-1);
+      }
       // Header: every column known, none twice, none missing.
       for (size_t i = 0; i < header.size(); ++i) {
         const std::string col(header[i]);

@@ -10,12 +10,14 @@ namespace chutesim {
 class GridTable {
  public:
   // Reads `path`. `axes` are the independent column names (one or two, e.g. {"alpha_deg", "mach"});
-  // `values` are the dependent columns required. Any other column is an error. Throws InputError.
+  // `values` are the dependent columns required. Any other column is an error. With one axis, a
+  // nonempty `optional_axis` becomes the second axis when the header names it (a table that may or
+  // may not depend on Mach); axisCount() then says which. Throws InputError.
   static GridTable load(const std::string& path, const std::vector<std::string>& axes,
-                        const std::vector<std::string>& values);
+                        const std::vector<std::string>& values, const std::string& optional_axis = "");
   // Parses CSV text as if it were the file `name` (used by load and by tests and fuzzers).
-  static GridTable parse(const std::string& text, const std::string& name,
-                         const std::vector<std::string>& axes, const std::vector<std::string>& values);
+  static GridTable parse(const std::string& text, const std::string& name, std::vector<std::string> axes,
+                         const std::vector<std::string>& values, const std::string& optional_axis = "");
 
   // Interpolates column `value_index` (index into `values`) at x (and y for two axes); outside the
   // grid the end value holds (clamped). A periodic first axis wraps instead of clamping.
@@ -23,6 +25,7 @@ class GridTable {
 
   void setPeriodic(double period) { m_period = period; }  // first axis only
   const std::vector<double>& axis(int i) const { return m_axis[i]; }
+  int axisCount() const { return m_naxes; }
   const std::string& name() const { return m_name; }
 
  private:

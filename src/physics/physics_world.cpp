@@ -107,6 +107,7 @@ struct PhysicsWorld::Impl {
     double step_peak_N = 0;  // the largest tension over the last step's substeps
     double break_load_N = 0;  // > 0: breaks when its tension reaches this (setBreakLoad)
     bool broken = false;
+    double tension() const { return constraint ? constraint->tension() : line->state().tension_N; }  // N, last substep
   };
   std::vector<Riser> risers;
   std::vector<std::pair<btVector3, btVector3>> held_forces;  // per body, over a step's substeps
@@ -336,7 +337,7 @@ void PhysicsWorld::breakOverloaded() {
   for (size_t i = 0; i < m_impl->risers.size(); ++i) {
     Impl::Riser& r = m_impl->risers[i];
     if (!r.active || !(r.break_load_N > 0)) continue;
-    const double t = r.constraint ? r.constraint->tension() : r.line->state().tension_N;
+    const double t = r.tension();
     if (t < r.break_load_N) continue;
     r.step_peak_N = std::max(r.step_peak_N, t);
     removeRiser(static_cast<int>(i));
@@ -410,8 +411,7 @@ void PhysicsWorld::step(double h) {
     subStep(hs);
     for (Impl::Riser& r : m_impl->risers) {
       if (!r.active) continue;
-      const double t = r.constraint ? r.constraint->tension() : r.line->state().tension_N;
-      r.step_peak_N = std::max(r.step_peak_N, t);
+      r.step_peak_N = std::max(r.step_peak_N, r.tension());
     }
     breakOverloaded();
   }

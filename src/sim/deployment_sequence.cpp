@@ -53,8 +53,7 @@ void Simulation::fireMortar(Canopy& c) {
   c.body = addCanopyBody(*m_world, *c.spec, cap.pointPosition(c.attach_body),
                          cap.pointVelocity(c.attach_body) + c.spec->mortar_speed_mps * dir);
   m_world->applyImpulse(m_capsule, -c.spec->canopy_mass_kg * c.spec->mortar_speed_mps * dir, c.attach_body);
-  c.riser = addParachuteRiser(*m_world, m_capsule, c.attach_body, c.body, *c.spec);
-  if (c.break_load_N > 0) m_world->setBreakLoad(c.riser, c.break_load_N);
+  rigRiser(c, m_capsule, c.attach_body);
   c.phase = CanopyPhase::kDeploying;
   addEvent("mortar_fire", c.label);
   // A pilot's own lines are short: it starts inflating as it leaves the mortar.
@@ -62,6 +61,12 @@ void Simulation::fireMortar(Canopy& c) {
     c.inflation.start(time(), m_sample.airspeed_mps);
     c.phase = CanopyPhase::kInflating;
   }
+}
+
+// The canopy's riser, from point r_body of body `from` to the canopy, with its failure's break load.
+void Simulation::rigRiser(Canopy& c, int from, const Vec3& r_body) {
+  c.riser = addParachuteRiser(*m_world, from, r_body, c.body, *c.spec);
+  if (c.break_load_N > 0) m_world->setBreakLoad(c.riser, c.break_load_N);
 }
 
 // The taut pilot pulls the main's bag off its attach point; the pilot is re-rigged to the bag and
@@ -73,11 +78,8 @@ void Simulation::extractBag(Canopy& main) {
   main.body = addCanopyBody(*m_world, *main.spec, cap.pointPosition(main.attach_body), cap.pointVelocity(main.attach_body));
   m_world->removeRiser(pilot.riser);
   m_contacts.closeRiser(pilot.label);
-  pilot.riser = addParachuteRiser(*m_world, main.body, Vec3::Zero(), pilot.body, *pilot.spec);
-  main.riser = addParachuteRiser(*m_world, m_capsule, main.attach_body, main.body, *main.spec);
-  for (const Canopy* c : {&pilot, &main}) {
-    if (c->break_load_N > 0) m_world->setBreakLoad(c->riser, c->break_load_N);
-  }
+  rigRiser(pilot, main.body, Vec3::Zero());
+  rigRiser(main, m_capsule, main.attach_body);
   main.phase = CanopyPhase::kDeploying;
   addEvent("bag_extraction", main.label);
   if (m_result.bag_extraction_time_s < 0) {

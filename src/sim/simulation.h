@@ -120,6 +120,7 @@ class Simulation {
   // deployment_sequence.cpp
   void runSequence();
   void fireMortar(Canopy& canopy);
+  void rigRiser(Canopy& canopy, int from_body, const Vec3& r_body_m);
   void extractBag(Canopy& main);
   void stretchLines(Canopy& canopy, double t_s);
   void commandRelease(sdr::ReleaseReason reason);

@@ -103,6 +103,24 @@ TEST_CASE("grid table: tolerated formatting") {
   CHECK(t.eval(0, 1.0) == doctest::Approx(2.0).epsilon(kRoundOff));
 }
 
+TEST_CASE("grid table: an optional axis is the second axis only when the header names it") {
+  // Without the column: one axis, and the second coordinate is ignored.
+  const GridTable one = GridTable::parse("alpha_total_deg,Cmq\n0,-1\n10,-3\n", "one.csv", {"alpha_total_deg"},
+                                         {"Cmq"}, "mach");
+  CHECK(one.axisCount() == 1);
+  CHECK(one.eval(0, 5.0, 0.3) == doctest::Approx(-2.0).epsilon(kRoundOff));
+  CHECK(one.eval(0, 5.0, 2.0) == one.eval(0, 5.0));
+  // With it, in any column: a rectangular grid on both, checked like any two-axis table.
+  const GridTable two = GridTable::parse("Cmq,mach,alpha_total_deg\n-1,0.2,0\n-2,1.2,0\n-3,0.2,10\n-6,1.2,10\n",
+                                         "two.csv", {"alpha_total_deg"}, {"Cmq"}, "mach");
+  REQUIRE(two.axisCount() == 2);
+  CHECK(two.eval(0, 5.0, 0.2) == doctest::Approx(-2.0).epsilon(kRoundOff));
+  CHECK(two.eval(0, 5.0, 0.7) == doctest::Approx(-3.0).epsilon(kRoundOff));
+  CHECK_THROWS_WITH(GridTable::parse("alpha_total_deg,mach,Cmq\n0,0.2,-1\n0,1.2,-2\n10,0.2,-3\n", "torn.csv",
+                                     {"alpha_total_deg"}, {"Cmq"}, "mach"),
+                    doctest::Contains("torn.csv:4"));
+}
+
 TEST_CASE("grid table: every malformed table names the file and the line") {
   struct BadTable {
     const char* kind;

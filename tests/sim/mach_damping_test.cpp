@@ -2,11 +2,10 @@
 // shipped flight bit for bit; raising it at the high Mach changes the flight.
 #include <doctest/doctest.h>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
+#include <vector>
 
+#include "numeric_csv.h"
 #include "scene_fixture.h"
 #include "sim/simulation.h"
 
@@ -17,26 +16,13 @@ namespace {
 // The shipped damping table as (alpha_total_deg, mach, Cmq) rows at Mach 0.1 and 0.9, the second
 // scaled by `high_factor`.
 std::string byMach(double high_factor, const std::string& name) {
-  std::ifstream in(test::sourcePath("assets/aero/damping.csv"));
-  std::stringstream out;
-  out << "alpha_total_deg,mach,Cmq\n";
-  std::string line;
-  bool header = false;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (!header) {
-      header = true;
-      continue;
-    }
-    const auto comma = line.find(',');
-    const std::string a = line.substr(0, comma);
-    const double cmq = std::stod(line.substr(comma + 1));
-    out.precision(17);
-    out << a << ",0.1," << cmq << "\n" << a << ",0.9," << cmq * high_factor << "\n";
+  const test::NumericCsv shipped = test::readNumericCsv(test::sourcePath("assets/aero/damping.csv"));
+  test::NumericCsv out{"alpha_total_deg,mach,Cmq", {}};
+  for (const std::vector<double>& row : shipped.rows) {
+    out.rows.push_back({row[0], 0.1, row[1]});
+    out.rows.push_back({row[0], 0.9, row[1] * high_factor});
   }
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / name;
-  std::ofstream(path) << out.str();
-  return path.string();
+  return test::writeTempFile(name, test::numericCsvText(out));
 }
 
 CaseResult fly(const ScenarioSpec& s) { return Simulation(buildModel(s), RunOptions{}).run(); }
