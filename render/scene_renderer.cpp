@@ -485,6 +485,12 @@ void SceneRenderer::draw(const Snapshot& snapshot, const CameraPose& camera, int
   }
   for (const auto& riser : snapshot.risers) {
     if (!riser.active || !parts.risers) continue;
+    // A bridle's legs: straight from their anchors to the confluence, in the riser's colour (the
+    // legs' own tensions are not recorded).
+    for (const Vec3& anchor : riser.leg_anchors_m) {
+      const Vec3 colour = riser.taut ? riserTensionColor(riser.tension_N, tension_full_scale_N) : slackRiserColor();
+      im.ribbon({anchor - eye, riser.end_a_m - eye}, colour, riser_px, pixel_angle);
+    }
     if (riser.line_m.size() >= 2) {
       // A riser line: each segment by its own tension, and red where it touches the capsule.
       for (size_t j = 0; j + 1 < riser.line_m.size(); ++j) {

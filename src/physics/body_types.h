@@ -1,8 +1,10 @@
 #pragma once
 // Plain descriptions of what the physics world holds. No Bullet type appears here: the physics
 // module is the only code that sees Bullet (DESIGN.md module table).
+#include <array>
 #include <vector>
 
+#include "core/bridle.h"
 #include "core/vec.h"
 
 namespace chutesim {
@@ -96,8 +98,12 @@ struct RiserState {
   bool taut = false;
   double twist_rad = 0.0;        // accumulated relative rotation of end B about the axis
   double twist_torque_Nm = 0.0;  // restoring torque over the last step
-  Vec3 end_a_m = Vec3::Zero();  // world positions of the two ends
+  Vec3 end_a_m = Vec3::Zero();  // world positions of the two ends (end A: a bridle's confluence)
   Vec3 end_b_m = Vec3::Zero();
+  // A bridled riser (PhysicsWorld::setBridle): each leg's tension per unit riser tension, in leg
+  // order, at the confluence's last place (0 on a slack leg).
+  int legs = 0;
+  std::array<double, kMaxBridleLegs> leg_share{};
 };
 
 }  // namespace chutesim

@@ -107,6 +107,7 @@ struct PhysicsWorld::Impl {
     double step_peak_N = 0;  // the largest tension over the last step's substeps
     double break_load_N = 0;  // > 0: breaks when its tension reaches this (setBreakLoad)
     bool broken = false;
+    std::shared_ptr<const Bridle> bridle;  // end A's legs, body A's principal frame (setBridle)
     double tension() const { return constraint ? constraint->tension() : line->state().tension_N; }  // N, last substep
   };
   std::vector<Riser> risers;
@@ -200,6 +201,10 @@ PhysicsWorld::PhysicsWorld(const PhysicsWorld& other) : PhysicsWorld(other.m_imp
     }
     riser.active = from.active;
     riser.step_peak_N = from.step_peak_N;
+    riser.break_load_N = from.break_load_N;
+    riser.broken = from.broken;
+    riser.bridle = from.bridle;
+    if (from.constraint) riser.pivot_a = from.pivot_a;
     m_impl->risers.push_back(std::move(riser));
   }
   const btDiscreteDynamicsWorld& world = other.m_impl->world;
@@ -286,6 +291,35 @@ int PhysicsWorld::addRiserLine(int body_a, const Vec3& r_a_body, int body_b, con
   riser.active = true;
   m_impl->risers.push_back(std::move(riser));
   return static_cast<int>(m_impl->risers.size()) - 1;
+}
+
+void PhysicsWorld::setBridle(int handle, const std::vector<BridleLeg>& legs_body) {
+  Impl::Riser& r = m_impl->risers.at(static_cast<size_t>(handle));
+  const btRigidBody& a = r.constraint ? r.constraint->getRigidBodyA() : *m_impl->at(r.body_a).rigid;
+  const Impl::Body* body = nullptr;
+  for (const Impl::Body& b : m_impl->bodies) {
+    if (b.rigid.get() == &a) body = &b;
+  }
+  std::vector<BridleLeg> principal = legs_body;
+  for (BridleLeg& leg : principal) leg.anchor_m = body->axes.rotation.conjugate() * leg.anchor_m;
+  r.bridle = std::make_shared<const Bridle>(std::move(principal));
+  placeConfluences();
+}
+
+// The riser's far end as seen from its confluence (a line's first node, a two-point riser's end B)
+// in body A's principal frame, projected on the legs' reach (core/bridle.h). The confluence moves
+// with the pull from one substep to the next and is held within a substep.
+void PhysicsWorld::placeConfluences() {
+  for (Impl::Riser& r : m_impl->risers) {
+    if (!r.active || !r.bridle) continue;
+    const btRigidBody& a = r.constraint ? r.constraint->getRigidBodyA() : *m_impl->at(r.body_a).rigid;
+    const btVector3 far = r.constraint ? r.constraint->endB() : toBt(r.line->firstNode());
+    const btVector3 local = a.getWorldTransform().getBasis().transpose() * (far - a.getCenterOfMassPosition());
+    const std::optional<Vec3> c = r.bridle->confluence(fromBt(local));
+    if (!c) continue;  // legs that do not meet: refused by the scene, kept where it was here
+    r.pivot_a = toBt(*c);
+    if (r.constraint) r.constraint->setPivotA(r.pivot_a);
+  }
 }
 
 bool PhysicsWorld::isLine(int handle) const { return m_impl->risers.at(static_cast<size_t>(handle)).line != nullptr; }
@@ -378,6 +412,7 @@ void PhysicsWorld::step(double h) {
     btRigidBody& rb = *b.rigid;
     if (rb.getInvMass() > 0) rb.applyCentralForce(btVector3(0, 0, -m_impl->gravity * b.weight_mass_kg));
   }
+  placeConfluences();
   // A step in which a riser snatches is flown in substeps, the forces applied so far held over each
   // (snatch_timing.h).
   double wanted = h;
@@ -418,6 +453,7 @@ void PhysicsWorld::step(double h) {
 }
 
 void PhysicsWorld::subStep(double h) {
+  placeConfluences();
   // Lines first: their end and contact forces join the forces the two-point risers' solve sees.
   m_impl->stepLines(h);
   for (auto& r : m_impl->risers) {
@@ -448,6 +484,17 @@ RiserState PhysicsWorld::riser(int handle) const {
   const Impl::Riser& r = m_impl->risers.at(static_cast<size_t>(handle));
   RiserState s = r.line ? r.line->state() : r.constraint->state();
   s.step_peak_N = std::max(r.step_peak_N, s.tension_N);
+  if (r.bridle) {
+    // The legs' shares of a unit pull along the riser's first segment, in body A's principal frame.
+    const btRigidBody& a = r.constraint ? r.constraint->getRigidBodyA() : *m_impl->at(r.body_a).rigid;
+    const Vec3 next = r.line ? r.line->firstNode() : s.end_b_m;
+    const Vec3 along = next - s.end_a_m;
+    s.legs = static_cast<int>(r.bridle->legs().size());
+    if (along.norm() > 0) {
+      const Vec3 u = fromBt(a.getWorldTransform().getBasis().transpose() * toBt(along.normalized()));
+      s.leg_share = r.bridle->legTensions(fromBt(r.pivot_a), u);
+    }
+  }
   return s;
 }
 

@@ -30,6 +30,10 @@ class PhysicsWorld {
   // Adds a riser as a line of segments that touches the contact shapes (physics/riser_line.h), in
   // the same handle space as addRiser: riser(), removeRiser() and riserActive() take either.
   int addRiserLine(int body_a, const Vec3& r_a_body, int body_b, const Vec3& r_b_body, const RiserLineParams& p);
+  // Hangs end A of a riser on a bridle (core/bridle.h): legs from anchors on body A (body axes,
+  // from its CG) to a confluence, which each substep places where the riser pulls it; the riser
+  // runs from there. The legs must meet (the scene checks it).
+  void setBridle(int riser, const std::vector<BridleLeg>& legs_body);
   bool isLine(int riser) const;
   RiserLineState riserLine(int riser) const;  // empty for a two-point riser
   // Its touching nodes after the last step, without copying the line (empty for a two-point riser).
@@ -67,6 +71,7 @@ class PhysicsWorld {
 
  private:
   void subStep(double h_s);
+  void placeConfluences();  // each bridled riser's end A where its riser now pulls it
   void breakOverloaded();  // after each substep: the risers whose tension reached their break load go
   struct Impl;
   std::unique_ptr<Impl> m_impl;

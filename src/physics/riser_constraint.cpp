@@ -154,6 +154,11 @@ void RiserConstraint::getInfo2(btConstraintInfo2* info) {
   }
 }
 
+btVector3 RiserConstraint::endB() const {
+  const btRigidBody& b = getRigidBodyB();
+  return b.getCenterOfMassPosition() + b.getWorldTransform().getBasis() * m_pivot_b;
+}
+
 RiserState RiserConstraint::state() const {
   RiserState s;
   s.tension_N = m_tension;
@@ -161,9 +166,8 @@ RiserState RiserConstraint::state() const {
   s.twist_rad = m_twist;
   s.twist_torque_Nm = m_twist_torque;
   const btRigidBody& a = getRigidBodyA();
-  const btRigidBody& b = getRigidBodyB();
   const btVector3 pa = a.getCenterOfMassPosition() + a.getWorldTransform().getBasis() * m_pivot_a;
-  const btVector3 pb = b.getCenterOfMassPosition() + b.getWorldTransform().getBasis() * m_pivot_b;
+  const btVector3 pb = endB();
   s.end_a_m = Vec3(pa.x(), pa.y(), pa.z());
   s.end_b_m = Vec3(pb.x(), pb.y(), pb.z());
   s.length_m = (s.end_b_m - s.end_a_m).norm();

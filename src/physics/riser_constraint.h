@@ -48,6 +48,10 @@ class RiserConstraint : public btTypedConstraint {
   btScalar getParam(int, int) const override { return 0; }
 
   RiserState state() const;
+  // End A's point (body A principal frame, from its CG): a bridle's confluence moves it.
+  void setPivotA(const btVector3& pivot_a) { m_pivot_a = pivot_a; }
+  // End B's world position.
+  btVector3 endB() const;
   btScalar tension() const { return m_tension; }  // N, over the last (sub)step
 
  private:

@@ -106,6 +106,8 @@ class RiserLine {
   // The two-point riser's view: the tension at end A, the path length, the ends.
   RiserState state() const;
   RiserLineState lineState() const;
+  // The first point along the line from end A (node 1, in the bag while stowed), world.
+  const Vec3& firstNode() const { return m_x[1]; }
   // The touching nodes after the last step (lineState().contacts without copying the line).
   const std::vector<NodeContact>& contacts() const { return m_touching; }
   const RiserLineParams& params() const { return m_params; }

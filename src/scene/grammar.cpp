@@ -159,7 +159,19 @@ std::vector<ElementRule> buildRules() {
                             "This canopy's mortar fire altitude in place of <deploy altitude> (trigger altitude only): "
                             "canopies of one parachute fired apart.")
                        .ge(0));
-  rules.push_back({"attach", "Riser attach point of one canopy, structural frame. LIST: one per canopy.", attach, {}});
+  rules.push_back({"attach",
+                   "Riser attach point of one canopy, structural frame. LIST: one per canopy. With <leg>s, the "
+                   "pack's place (mortar or bag), and the riser runs from the legs' confluence.",
+                   attach,
+                   {{"leg", C::kList}}});
+  std::vector<AttributeRule> leg = xyz(D::kLength, "Anchor coordinate.");
+  leg.push_back(quantity("length", D::kLength, "Taut length, anchor to confluence.").req().gt(0));
+  rules.push_back({"leg",
+                   "One leg of the canopy's bridle: a multi-leg riser to a confluence (LIST, up to 6). The riser "
+                   "runs from the confluence, which it pulls as far toward the canopy as the legs let it; the "
+                   "legs are straight, inextensible and massless (give the riser the stiffness of the whole "
+                   "path), and do not touch the capsule. The summary gives each leg's peak tension.",
+                   leg, {}});
   rules.push_back({"riser", "Riser from the attach point to the canopy confluence.",
                    {quantity("length", D::kLength, "Unstretched length.").req().gt(0),
                     quantity("stiffness", D::kStiffness, "Stiffness of the whole riser (EA/L).").req().gt(0),

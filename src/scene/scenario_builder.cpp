@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <map>
 
+#include "core/bridle.h"
 #include "core/input_error.h"
 #include "core/number_format.h"
 #include "core/quoted_input.h"
@@ -129,6 +130,22 @@ void checkRateGroups(const ScenarioSpec& spec) {
   }
 }
 
+// A canopy's bridle legs, which must meet: some point within every leg's length of its anchor.
+std::vector<BridleLegSpec> readBridle(const ElementReader& attach) {
+  std::vector<BridleLegSpec> legs;
+  std::vector<BridleLeg> geometry;
+  for (const XmlNode* n : limitedChildren(attach, "leg", kMaxBridleLegs)) {
+    const ElementReader leg(*n);
+    legs.push_back(BridleLegSpec{.anchor_m = leg.xyz(), .length_m = leg.number("length"), .loc = leg.loc()});
+    geometry.push_back(BridleLeg{legs.back().anchor_m, legs.back().length_m});
+  }
+  if (!legs.empty() && !Bridle(geometry).confluence(attach.xyz())) {
+    throw InputError(legs.front().loc, "the legs of this <attach> do not meet: no point is within every <leg>'s "
+                                       "length of its anchor (lengthen them or bring the anchors together)");
+  }
+  return legs;
+}
+
 ParachuteSpec readParachute(const ElementReader& p, ParachuteSources& sources) {
   ParachuteSpec out;
   out.name = p.text("name");
@@ -137,11 +154,16 @@ ParachuteSpec readParachute(const ElementReader& p, ParachuteSources& sources) {
   std::vector<const XmlNode*> attach = limitedChildren(p, "attach", kMaxCanopiesPerKind);
   bool any_altitude = false;
   const XmlNode* first_altitude = nullptr;
+  bool any_legs = false;
   for (const XmlNode* a : attach) {
     const ElementReader at(*a);
     out.attach_m.push_back(at.xyz());
     any_altitude = any_altitude || at.has("deploy_altitude");
     if (at.has("deploy_altitude") && first_altitude == nullptr) first_altitude = a;
+    any_legs = any_legs || !at.children("leg").empty();
+  }
+  if (any_legs) {
+    for (const XmlNode* a : attach) out.canopy_legs.push_back(readBridle(ElementReader(*a)));
   }
 
   const ElementReader riser(*p.child("riser"));

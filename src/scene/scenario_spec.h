@@ -70,6 +70,14 @@ struct RiserSpec {
   std::optional<Line> line;
 };
 
+// One leg of a canopy's bridle (issue 18): from its anchor on the structure to the confluence the
+// riser runs from (physics/bridle.h).
+struct BridleLegSpec {
+  Vec3 anchor_m = Vec3::Zero();  // structural frame
+  double length_m = 0;           // taut length, anchor to confluence
+  SourceLoc loc;
+};
+
 struct ParachuteSpec {
   std::string name;                  // unique: "drogue", "main_pilot", "main"
   ParachuteKind kind = ParachuteKind::kDrogue;
@@ -90,6 +98,14 @@ struct ParachuteSpec {
   // mortar_direction; an altitude (NaN: none) replaces deploy_altitude_m.
   std::vector<Vec3> canopy_mortar_directions;
   std::vector<double> canopy_deploy_altitudes_m;
+  // Per canopy, in attach order (issue 18): empty, or one list per canopy of its bridle's legs (a
+  // canopy's empty list: its riser runs from its attach point). With legs, the attach point is
+  // where the pack sits (mortar or bag) and the riser runs from the legs' confluence.
+  std::vector<std::vector<BridleLegSpec>> canopy_legs;
+  const std::vector<BridleLegSpec>& legs(std::size_t canopy) const {
+    static const std::vector<BridleLegSpec> none;
+    return canopy < canopy_legs.size() ? canopy_legs[canopy] : none;
+  }
   const Vec3& mortarDirection(std::size_t canopy) const {
     return canopy_mortar_directions.empty() ? mortar_direction : canopy_mortar_directions[canopy];
   }

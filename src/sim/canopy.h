@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "aero/canopy_inflation.h"
+#include "core/bridle.h"
 #include "core/vec.h"
 #include "scene/scenario_spec.h"
 #include "sim/case_result.h"
@@ -25,6 +26,8 @@ struct Canopy {
   std::string label;        // e.g. "drogue_1" (1-based in names, as analysts count)
   CanopyPhase phase = CanopyPhase::kStowed;
   Vec3 attach_body = Vec3::Zero();  // capsule body axes, from the CG
+  std::vector<BridleLeg> legs_body; // its bridle's legs, anchors in capsule body axes from the CG (none: no bridle)
+  std::vector<double> leg_peak_N;   // each leg's peak tension over the run
   int body = -1;            // physics handle, -1 until it exists
   int riser = -1;           // riser to the capsule (for a pilot: to the capsule, then to its bag)
   CanopyInflation inflation;

@@ -29,6 +29,7 @@ struct RiserPeak {
   // order), as long as that stage is the canopy's.
   LoadPeak snatch;
   std::vector<LoadPeak> stages;
+  std::vector<double> leg_peak_N;  // a bridled riser's: each leg's peak tension, in leg order (else empty)
 };
 
 // Riser contact (issue 7), per riser and zone of the capsule over the run.

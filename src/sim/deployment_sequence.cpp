@@ -63,10 +63,12 @@ void Simulation::fireMortar(Canopy& c) {
   }
 }
 
-// The canopy's riser, from point r_body of body `from` to the canopy, with its failure's break load.
+// The canopy's riser, from point r_body of body `from` to the canopy, with its failure's break load;
+// on the capsule, from its bridle's confluence when it has one.
 void Simulation::rigRiser(Canopy& c, int from, const Vec3& r_body) {
   c.riser = addParachuteRiser(*m_world, from, r_body, c.body, *c.spec);
   if (c.break_load_N > 0) m_world->setBreakLoad(c.riser, c.break_load_N);
+  if (from == m_capsule && !c.legs_body.empty()) m_world->setBridle(c.riser, c.legs_body);
 }
 
 // The taut pilot pulls the main's bag off its attach point; the pilot is re-rigged to the bag and

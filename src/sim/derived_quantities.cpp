@@ -6,11 +6,17 @@
 
 #include "aero/atmosphere.h"
 #include "core/air_angles.h"
+#include "core/bridle.h"
 
 namespace chutesim {
 namespace {
 
 using Fn = std::function<double(double)>;
+
+// A bridle's confluence for a pull (bridledArms below), and the Mach -> hang -> descent passes with
+// bridles, whose confluence moves with the hang (without, three: the hang barely moves with Mach).
+constexpr int kConfluencePasses = 8;
+constexpr int kBridledHangPasses = 20;
 
 // Bisection to 1e-12 rad on a bracket where f changes sign.
 double bisect(const Fn& f, double lo, double hi) {
@@ -88,9 +94,16 @@ DerivedQuantities deriveQuantities(const ScenarioSpec& scene, const CapsuleAero&
   d.window_altitude_m = scene.sequence.window.open_altitude_m;
   const AirState air = atmosphere.at(d.window_altitude_m);
 
-  // Deployed drogues: their full-open drag areas, masses and lever arms R = attach - CG.
+  // Deployed drogues: their full-open drag areas, masses and lever arms R = attach - CG; a bridled
+  // drogue's from its confluence, which depends on where the riser pulls (bridledArms below).
   double canopy_mass = 0;
   std::vector<std::pair<Vec3, double>> arms;  // (R, CdS)
+  struct Bridled {
+    std::size_t arm;  // in arms
+    const ParachuteSpec* parachute;
+    std::size_t canopy;
+  };
+  std::vector<Bridled> bridled;
   for (const ParachuteSpec& p : scene.parachutes) {
     if (p.kind != ParachuteKind::kDrogue) continue;
     for (size_t i = 0; i < p.attach_m.size(); ++i) {
@@ -102,25 +115,53 @@ DerivedQuantities deriveQuantities(const ScenarioSpec& scene, const CapsuleAero&
       }
       if (failed) continue;
       const double cds = p.stages.empty() ? 0.0 : p.stages.back().drag_area_m2;
+      if (!p.legs(i).empty()) bridled.push_back({arms.size(), &p, i});
       arms.emplace_back(p.attach_m[i] - v.cg(), cds);
       canopy_mass += p.canopy_mass_kg;
       d.drogue_drag_area_m2 += cds;
     }
   }
   d.drogues = static_cast<int>(arms.size());
+  // A bridled drogue's arm with its riser pulling along `drag_dir` (body axes, from the capsule toward
+  // the drogue): its confluence c = projection of c + L drag_dir, the drogue a riser's length L
+  // downstream of it. The map contracts by about leg / L (a leg's sphere turns by the far end's
+  // angle), so a few passes from the attach point reach round-off. The hang is sensitive to it: the
+  // riser's line passes within a few centimetres of the CG at the hang.
+  const auto bridledArms = [&](const Vec3& drag_dir) {
+    for (const Bridled& b : bridled) {
+      const ParachuteSpec& p = *b.parachute;
+      std::vector<BridleLeg> legs;
+      for (const BridleLegSpec& leg : p.legs(b.canopy)) legs.push_back({leg.anchor_m, leg.length_m});
+      const Bridle bridle(std::move(legs));
+      Vec3 confluence = p.attach_m[b.canopy];
+      for (int pass = 0; pass < kConfluencePasses; ++pass) {
+        if (const std::optional<Vec3> next = bridle.confluence(confluence + p.riser.length_m * drag_dir)) confluence = *next;
+      }
+      arms[b.arm].first = confluence - v.cg();
+    }
+  };
   // The lever arm of the drogues' resultant: each drogue's R weighted by its share of the drag area
   // (issue 18: unequal drogues pull unequally; the plain mean treated a small drogue as a large one).
   // For equal drogues the weights are 1/2 or 1, exact in binary: the Orion scenes' figures are
   // bit-identical to the plain mean's.
-  Vec3 mean_arm = Vec3::Zero();
-  for (const auto& [r, cds] : arms) {
-    const double w = d.drogue_drag_area_m2 > 0 ? cds / d.drogue_drag_area_m2 : 1.0 / static_cast<double>(arms.size());
-    d.attach_radius_m += w * r.norm();
-    mean_arm += w * r;
+  const auto meanArm = [&] {
+    Vec3 mean_arm = Vec3::Zero();
+    d.attach_radius_m = 0;
+    for (const auto& [r, cds] : arms) {
+      const double w = d.drogue_drag_area_m2 > 0 ? cds / d.drogue_drag_area_m2 : 1.0 / static_cast<double>(arms.size());
+      d.attach_radius_m += w * r.norm();
+      mean_arm += w * r;
+    }
+    d.attach_arm_m = mean_arm;
+    // eq. 11-12: R = -|R| [cos a_hang, 0, sin a_hang] in the pitch plane.
+    d.attach_alpha_deg = wrapTwoPi(std::atan2(-mean_arm.z(), -mean_arm.x())) * kRadToDeg;
+  };
+  meanArm();
+  // A first guess for a bridle: the riser pulling straight away from the CG through the attach points.
+  if (!bridled.empty()) {
+    bridledArms(d.attach_arm_m.normalized());
+    meanArm();
   }
-  d.attach_arm_m = mean_arm;
-  // eq. 11-12: R = -|R| [cos a_hang, 0, sin a_hang] in the pitch plane.
-  d.attach_alpha_deg = wrapTwoPi(std::atan2(-mean_arm.z(), -mean_arm.x())) * kRadToDeg;
 
   // Iterate Mach -> hang -> descent twice; the hang barely moves with Mach.
   double mach = 0.2;
@@ -131,12 +172,18 @@ DerivedQuantities deriveQuantities(const ScenarioSpec& scene, const CapsuleAero&
     for (const auto& [r, cds] : arms) m += r.cross(cds * drag_dir).y();
     return m;
   };
-  for (int iter = 0; iter < 3; ++iter) {
+  const int passes = bridled.empty() ? 3 : kBridledHangPasses;
+  for (int iter = 0; iter < passes; ++iter) {
     const Fn cm = [&](double a) { return aero.cmAboutCg(a, mach); };
     d.trim_alpha_deg = heatShieldForwardTrim(cm) * kRadToDeg;
     if (d.drogues > 0) {
       const Fn total = [&](double a) { return s * c * aero.cmAboutCg(a, mach) + riser_moment(a); };
       hang = stableZeroNear(total, d.attach_alpha_deg * kDegToRad, 60.0 * kDegToRad);
+      // A bridle's confluence where the riser pulls in that hang (downstream), for the next pass.
+      if (!bridled.empty()) {
+        bridledArms(-freestreamDirection(hang, 0.0));
+        meanArm();
+      }
     } else {
       hang = d.trim_alpha_deg * kDegToRad;
     }

@@ -1,6 +1,8 @@
 // The case's metrics after each physics step, a stage of Simulation::step: each riser's peak
 // tension, its snatch and its stages' opening loads told apart (case_result.h, RiserPeak), and
 // the minimum total angle of attack of eq. 32 in free flight.
+#include <algorithm>
+
 #include "core/number_format.h"
 #include "physics/physics_world.h"
 #include "physics/snatch_timing.h"
@@ -27,6 +29,10 @@ void Simulation::updateMetrics() {
     if (tension > c.peak_tension_N) {
       c.peak_tension_N = tension;
       c.peak_tension_time_s = t;
+    }
+    // A bridle's legs share the riser's pull by the geometry at the step's end (physics_world.h).
+    for (std::size_t i = 0; i < c.leg_peak_N.size() && i < static_cast<std::size_t>(riser.legs); ++i) {
+      c.leg_peak_N[i] = std::max(c.leg_peak_N[i], riser.leg_share[i] * tension);
     }
     trackLoads(c, riser, t);
     if (broke) breakRiser(c, tension);
@@ -66,7 +72,11 @@ void Simulation::trackLoads(Canopy& c, const RiserState& riser, double t) {
     // The riser's opening speed, kept until it first pulls: the snatch's c v (massless riser).
     const BodyState cap = m_world->body(m_capsule);
     const Vec3 axis = (riser.end_b_m - riser.end_a_m).normalized();
-    c.snatch.speed_mps = axis.dot(m_world->motion(c.body).velocity_mps - cap.pointVelocity(c.attach_body));
+    // End A: the attach point, or a bridle's confluence (where the riser now leaves the capsule).
+    const Vec3 end_a_velocity = c.legs_body.empty()
+                                    ? cap.pointVelocity(c.attach_body)
+                                    : Vec3(cap.velocity_mps + cap.omega_world_radps.cross(riser.end_a_m - cap.position_m));
+    c.snatch.speed_mps = axis.dot(m_world->motion(c.body).velocity_mps - end_a_velocity);
   }
   if (!c.pulled && riser.step_peak_N > 0 && stretched) {
     c.pulled = true;

@@ -84,7 +84,7 @@ void Simulation::finish(Outcome outcome, const std::string& diagnostic) {
   m_result.apex_forward = m_result.release_time_s >= 0 && m_result.min_alpha_total_deg < 90.0;
   m_result.peak_tension.clear();
   for (const Canopy& c : m_canopies) {
-    m_result.peak_tension.push_back({c.label, c.peak_tension_N, c.peak_tension_time_s, c.snatch, c.stage_loads});
+    m_result.peak_tension.push_back({c.label, c.peak_tension_N, c.peak_tension_time_s, c.snatch, c.stage_loads, c.leg_peak_N});
   }
   m_contacts.writeInto(m_result);
   addEvent("end", "", diagnostic);

@@ -140,7 +140,13 @@ std::string summaryJson(const CaseResult& r, const Model& m) {
                ", \"time_s\": " + num(s.time_s) + ", \"qbar_Pa\": " + num(s.qbar_Pa) + ", \"drag_area_m2\": " +
                num(s.drag_area_m2) + ", \"load_factor\": " + (q_cds > 0 && s.time_s >= 0 ? num(s.tension_N / q_cds) : "null") + "}";
     }
-    loads += "]}";
+    loads += "]";
+    if (!p.leg_peak_N.empty()) {  // a bridle's legs (issue 18), in the order of their <leg>s
+      loads += ", \"legs_peak_N\": [";
+      for (size_t k = 0; k < p.leg_peak_N.size(); ++k) loads += (k ? ", " : "") + num(p.leg_peak_N[k]);
+      loads += "]";
+    }
+    loads += "}";
   }
   field("riser_loads", loads + (r.peak_tension.empty() ? "}" : "\n  }"));
   field("riser_contact", r.riserContact() ? "true" : "false");
@@ -211,6 +217,10 @@ void printSummaryTable(const CaseResult& r, const Model& m, std::ostream& out) {
     if (p.snatch.time_s >= 0) {
       std::snprintf(line, sizeof line, "    snatch %27.1f N at %.3f s, opening at %.1f m/s\n", p.snatch.tension_N,
                     p.snatch.time_s, p.snatch.speed_mps);
+      out << line;
+    }
+    for (size_t k = 0; k < p.leg_peak_N.size(); ++k) {
+      std::snprintf(line, sizeof line, "    leg %zu peak %23.1f N\n", k + 1, p.leg_peak_N[k]);
       out << line;
     }
     for (size_t k = 0; k < p.stages.size(); ++k) {

@@ -17,6 +17,16 @@ constexpr int kHeadColumns = 20;     // t_s .. r_dps
 constexpr int kCanopyColumns = 13;   // kind .. reefed
 constexpr int kRiserColumns = 11;    // active .. taut, line
 constexpr int kTailColumns = 1;      // contact_zones
+// A scene with bridles (issue 18) has one more column before contact_zones: every leg anchor as
+// riser:x:y:z (the riser's index in the file's order), joined by ';'. Without, the file is as before.
+constexpr const char* kBridleColumn = "bridle_legs";
+
+bool hasBridles(const Snapshot& s) {
+  for (const RiserSnapshot& r : s.risers) {
+    if (!r.leg_anchors_m.empty()) return true;
+  }
+  return false;
+}
 
 const char* kindName(CanopyKind k) {
   switch (k) {
@@ -41,6 +51,7 @@ std::string header(const Snapshot& s) {
       h += "," + r.label + ".riser." + f;
     }
   }
+  if (hasBridles(s)) h += std::string(",") + kBridleColumn;
   return h + ",contact_zones";
 }
 
@@ -80,7 +91,10 @@ SnapshotFileWriter::SnapshotFileWriter(const std::string& path) : m_out(path) {
 }
 
 void SnapshotFileWriter::snapshot(const Snapshot& s) {
-  if (m_rows == 0) m_out << std::string(kMagic) + "\n" + header(s) + "\n";
+  if (m_rows == 0) {
+    m_bridles = hasBridles(s);
+    m_out << std::string(kMagic) + "\n" + header(s) + "\n";
+  }
   m_line.clear();
   appendNumber(m_line, s.t_s);
   m_line += ',';
@@ -121,6 +135,21 @@ void SnapshotFileWriter::snapshot(const Snapshot& s) {
       }
     }
   }
+  if (m_bridles) {
+    m_line += ',';
+    bool first = true;
+    for (size_t i = 0; i < s.risers.size(); ++i) {
+      for (const Vec3& p : s.risers[i].leg_anchors_m) {
+        m_line += first ? "" : ";";
+        first = false;
+        m_line += std::to_string(i);
+        for (double v : {p.x(), p.y(), p.z()}) {
+          m_line += ':';
+          appendNumber(m_line, v);
+        }
+      }
+    }
+  }
   m_line += ',';
   for (size_t z = 0; z < s.contact_zones.size(); ++z) m_line += (z > 0 ? ";" : "") + s.contact_zones[z];
   m_line += '\n';
@@ -137,7 +166,8 @@ std::vector<Snapshot> readSnapshots(const std::string& path) {
   if (!std::getline(in, line)) throw InputError(SourceLoc{path, 2, ""}, "no header");
   ++line_no;
   const std::vector<std::string> head = split(line);
-  const size_t body = head.size() - kHeadColumns - kTailColumns;
+  const bool bridles = head.size() >= 2 && head[head.size() - 2] == kBridleColumn;
+  const size_t body = head.size() - kHeadColumns - kTailColumns - (bridles ? 1 : 0);
   if (head.size() < kHeadColumns + kTailColumns || body % (kCanopyColumns + kRiserColumns) != 0) {
     throw InputError(SourceLoc{path, line_no, ""}, "unexpected header of " + std::to_string(head.size()) + " columns");
   }
@@ -221,6 +251,19 @@ std::vector<Snapshot> readSnapshots(const std::string& path) {
         r.segment_tension_N.push_back(number(v[4], column));
       }
       if (!r.segment_tension_N.empty()) r.segment_tension_N.pop_back();  // the last point starts no segment
+    }
+    if (bridles) {
+      const size_t column = k++;
+      for (const std::string& leg : splitOn(f[column], ';')) {
+        const std::vector<std::string> v = splitOn(leg, ':');
+        if (v.size() != 4) throw InputError(SourceLoc{path, line_no, ""}, "column " + head[column] + ": a leg is riser:x:y:z");
+        const double riser = number(v[0], column);
+        if (!(riser >= 0 && riser < static_cast<double>(n) && riser == std::floor(riser))) {
+          throw InputError(SourceLoc{path, line_no, ""}, "column " + head[column] + ": no riser " + v[0]);
+        }
+        s.risers[static_cast<size_t>(riser)].leg_anchors_m.emplace_back(number(v[1], column), number(v[2], column),
+                                                                         number(v[3], column));
+      }
     }
     s.contact_zones = splitOn(f[k++], ';');
     out.push_back(std::move(s));

@@ -22,6 +22,7 @@ class SnapshotFileWriter : public SnapshotSink {
   OutputFile m_out;
   std::string m_line;
   long long m_rows = 0;
+  bool m_bridles = false;  // the file has the bridle_legs column (decided by its first snapshot)
 };
 
 // Every snapshot of a snapshots.csv; throws InputError naming the file and line for anything that is

@@ -39,6 +39,9 @@ struct RiserSnapshot {
   std::vector<Vec3> line_m;
   std::vector<double> segment_tension_N;
   std::vector<unsigned char> touching;
+  // A bridle (issue 18): its legs run straight from these anchors (world) to end a, the confluence;
+  // empty without one. Given whether or not the riser is active (the anchors are the capsule's).
+  std::vector<Vec3> leg_anchors_m;
 };
 
 struct Snapshot {

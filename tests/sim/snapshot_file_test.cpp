@@ -57,28 +57,46 @@ void checkSame(const Snapshot& x, const Snapshot& y) {
     CHECK(r.line_m == q.line_m);
     CHECK(r.segment_tension_N == q.segment_tension_N);
     CHECK(r.touching == q.touching);
+    CHECK(r.leg_anchors_m == q.leg_anchors_m);
   }
   CHECK(x.contact_zones == y.contact_zones);
+}
+
+// Flies `model` with its snapshots both kept in memory and written to a file, every `every` steps;
+// the header line of the file, what was kept, and what the file gives back.
+struct Recorded {
+  std::string header;
+  SnapshotRecorder memory;
+  std::vector<Snapshot> read;
+};
+void record(const Model& model, int every, const std::string& name, Recorded& out) {
+  const std::string path = (std::filesystem::temp_directory_path() / (name + "_" + std::to_string(getpid()) + ".csv")).string();
+  {
+    SnapshotFileWriter file(path);
+    Tee tee(&out.memory, &file);
+    RunOptions options;
+    options.snapshots = &tee;
+    options.snapshot_every = every;
+    Simulation(model, options).run();
+    file.close();
+  }
+  std::ifstream in(path);
+  std::getline(in, out.header);
+  std::getline(in, out.header);
+  in.close();
+  out.read = readSnapshots(path);
+  std::filesystem::remove(path);
 }
 
 }  // namespace
 
 TEST_CASE("snapshots: what the executive records is the truth, and snapshots.csv gives it back exactly") {
   const Model model = buildModel(test::shippedScene("nominal.xml"));
-  const std::string path = (std::filesystem::temp_directory_path() / ("snapshots_" + std::to_string(getpid()) + ".csv")).string();
-  SnapshotRecorder memory;
-  std::vector<Snapshot> read;
-  {
-    SnapshotFileWriter file(path);
-    Tee tee(&memory, &file);
-    RunOptions options;
-    options.snapshots = &tee;
-    options.snapshot_every = 40;  // 10 Hz keeps the test short
-    Simulation(model, options).run();
-    file.close();
-  }
-  read = readSnapshots(path);
-  std::filesystem::remove(path);
+  Recorded recorded;
+  record(model, 40, "snapshots", recorded);  // 10 Hz keeps the test short
+  const SnapshotRecorder& memory = recorded.memory;
+  const std::vector<Snapshot>& read = recorded.read;
+  CHECK(recorded.header.find("bridle_legs") == std::string::npos);  // no bridles: the file as before
   REQUIRE(read.size() == memory.all().size());
   REQUIRE(read.size() > 700);  // about 80 s at 10 Hz
   for (size_t k = 0; k < read.size(); k += 37) checkSame(memory.all()[k], read[k]);
@@ -115,19 +133,10 @@ TEST_CASE("snapshots: riser lines, their touching segments and the zones hit com
   ScenarioSpec scene = test::shippedScene("stress/cdt2_like.xml");
   scene.sequence.max_time_s = 5.0;
   const Model model = buildModel(scene);
-  const std::string path = (std::filesystem::temp_directory_path() / ("snapshots_lines_" + std::to_string(getpid()) + ".csv")).string();
-  SnapshotRecorder memory;
-  {
-    SnapshotFileWriter file(path);
-    Tee tee(&memory, &file);
-    RunOptions options;
-    options.snapshots = &tee;
-    options.snapshot_every = 20;
-    Simulation(model, options).run();
-    file.close();
-  }
-  const std::vector<Snapshot> read = readSnapshots(path);
-  std::filesystem::remove(path);
+  Recorded recorded;
+  record(model, 20, "snapshots_lines", recorded);
+  const SnapshotRecorder& memory = recorded.memory;
+  const std::vector<Snapshot>& read = recorded.read;
   REQUIRE(read.size() == memory.all().size());
   bool lines = false, touching = false;
   for (size_t k = 0; k < read.size(); ++k) {
@@ -141,6 +150,34 @@ TEST_CASE("snapshots: riser lines, their touching segments and the zones hit com
   CHECK(lines);
   CHECK(touching);
   CHECK_FALSE(read.back().contact_zones.empty());
+}
+
+TEST_CASE("snapshots: a bridle's leg anchors come back exactly, on the capsule where it is") {
+  // The nominal scene's first drogue on a two-leg bridle (issue 18); the file has its bridle_legs
+  // column, and the scene without bridles has none (its files are as before).
+  ScenarioSpec scene = test::quiet(test::shippedScene("nominal.xml"));
+  scene.sequence.max_time_s = 8.0;
+  for (ParachuteSpec& p : scene.parachutes) {
+    if (p.kind != ParachuteKind::kDrogue) continue;
+    const Vec3 a = p.attach_m[0];
+    p.canopy_legs = {{BridleLegSpec{a + Vec3(-0.3, 0.3, 0), 0.6, {}}, BridleLegSpec{a + Vec3(-0.3, -0.3, 0), 0.6, {}}}, {}};
+  }
+  const Model model = buildModel(scene);
+  Recorded recorded;
+  record(model, 20, "snapshots_legs", recorded);
+  const SnapshotRecorder& memory = recorded.memory;
+  const std::vector<Snapshot>& read = recorded.read;
+  CHECK(recorded.header.find(",bridle_legs,contact_zones") != std::string::npos);
+  REQUIRE(read.size() == memory.all().size());
+  for (size_t k = 0; k < read.size(); ++k) checkSame(memory.all()[k], read[k]);
+  const Snapshot& last = read.back();
+  REQUIRE(last.risers[0].leg_anchors_m.size() == 2);
+  CHECK(last.risers[1].leg_anchors_m.empty());
+  // The anchors are the capsule's points, and the taut drogue's confluence within each leg's reach.
+  const Vec3 anchor = last.capsule_position_m + last.capsule_attitude * (model.scene.parachutes[0].canopy_legs[0][0].anchor_m - last.capsule_cg_body_m);
+  CHECK_NEAR_VEC(last.risers[0].leg_anchors_m[0], anchor, 1e-9);
+  REQUIRE(last.risers[0].active);
+  for (const Vec3& a : last.risers[0].leg_anchors_m) CHECK((last.risers[0].end_a_m - a).norm() <= 0.6 * (1 + 1e-6));
 }
 
 TEST_CASE("snapshots: a file that is not one, or a damaged row, is an input error naming file and line") {
