@@ -50,10 +50,14 @@ PrincipalAxes principalAxes(const Mat3& inertia) {
   return out;
 }
 
-// Bullet's discrete world without the two stages that do nothing here: collision detection, since no body collides (group and mask 0), and the
-// prediction of unconstrained motion, which applies a zero damping (a factor pow(1, h) = 1) and
-// writes a predicted transform that only continuous collision detection and motion states read,
-// neither used here, and that integrateTransforms() overwrites. Results are bit-identical.
+// Bullet's discrete world without the three stages that do nothing here: collision detection, since
+// no body collides (group and mask 0); the prediction of unconstrained motion, which applies a zero
+// damping (a factor pow(1, h) = 1) and writes a predicted transform that only continuous collision
+// detection and motion states read, neither used here, and that integrateTransforms() overwrites;
+// and the predictive contacts of continuous collision detection (issue 19: 7 % of a campaign's
+// step), which predict every body's transform only to compare its motion with a CCD threshold that
+// is 0 here (no sweep, no manifold) and reset a hit fraction that nothing else changes from 1.
+// Results are bit-identical.
 // Risers that collide with the capsule must bring collision detection back for their shapes, and
 // then the world copy of a shared ride must be checked again: contact manifolds carry state.
 class RiserWorld final : public btDiscreteDynamicsWorld {
@@ -63,6 +67,7 @@ class RiserWorld final : public btDiscreteDynamicsWorld {
 
  protected:
   void predictUnconstraintMotion(btScalar) override {}
+  void createPredictiveContacts(btScalar) override {}
 };
 
 // Bullet's default pools hold 4096 contact manifolds and 4096 collision algorithms (some MB,
@@ -257,9 +262,17 @@ int PhysicsWorld::addBody(const BodyDesc& desc) {
 void PhysicsWorld::setMass(int handle, double mass_kg, const Mat3& inertia_kgm2, double weight_mass_kg) {
   Impl::Body& body = m_impl->at(handle);
   body.weight_mass_kg = weight_mass_kg;
-  // Only the principal moments change; the principal axes stay those the body was built with.
-  const Mat3 r = body.axes.rotation.toRotationMatrix();
-  const Vec3 moments = (r.transpose() * inertia_kgm2 * r).diagonal();
+  // Only the principal moments change; the principal axes stay those the body was built with. A body
+  // built with a diagonal inertia (every canopy: principalAxes keeps the identity) needs no turning,
+  // and the identity's products would give its diagonal exactly (sums of exact zeros), so skipping
+  // them changes no bit; a canopy's mass changes every step it inflates (issue 19).
+  const Quat& q = body.axes.rotation;
+  const bool identity = q.w() == 1.0 && q.x() == 0.0 && q.y() == 0.0 && q.z() == 0.0;
+  Vec3 moments = inertia_kgm2.diagonal();
+  if (!identity) {
+    const Mat3 r = q.toRotationMatrix();
+    moments = (r.transpose() * inertia_kgm2 * r).diagonal();
+  }
   body.mass_kg = mass_kg;
   body.moments = toBt(moments);
   body.rigid->setMassProps(mass_kg, body.moments);

@@ -38,6 +38,16 @@ BenchReport benchmarkScene(const Model& model, int repeats) {
   r.us_per_step = 1e6 * r.wall_s / static_cast<double>(std::max<long long>(r.steps, 1));
   r.real_time_factor = r.sim_time_s / r.wall_s;
 
+  // The breakdown: one more flight, its stages timed.
+  {
+    RunOptions options;
+    options.profile = &r.profile;
+    const auto start = std::chrono::steady_clock::now();
+    Simulation(model, options).run();
+    r.profiled_us_per_step = 1e6 * seconds(start) / static_cast<double>(std::max<long long>(r.profile.steps, 1));
+    r.lap_cost_s = stepLapCost_s();
+  }
+
   // The bare world: Bullet alone stepping the same number of bodies for the same number of steps
   // as the case had them (bodies join as parachutes deploy), with no forces and no risers.
   double bare = 1e300;

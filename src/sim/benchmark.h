@@ -4,6 +4,7 @@
 #include <string>
 
 #include "sim/model.h"
+#include "sim/step_profile.h"
 
 namespace chutesim {
 
@@ -17,6 +18,11 @@ struct BenchReport {
   int risers = 0;
   double bare_us_per_step = 0;   // Bullet alone: the same bodies, no forces, no risers
   double ratio_to_bare = 0;
+  // One more flight with the stages of each step timed (sim/step_profile.h), and the cost of one
+  // clock reading, which perStep() takes off: the breakdown of the full world's step.
+  StepProfile profile;
+  double lap_cost_s = 0;
+  double profiled_us_per_step = 0;  // that flight's whole step, readings included
 };
 
 // Flies the scene `repeats` times (best of) and steps the bare world as many steps.

@@ -103,20 +103,33 @@ void Simulation::step() {
     m_at_branch = true;
     return;
   }
+  StageClock clock(m_options.profile);             // the benchmark's breakdown (step_profile.h)
   runSequence();                                   // deployment_sequence.cpp
+  clock.lap(StepStage::kSequence);
   runFlightSoftware();                             // flight_software_rate_group.cpp
+  clock.lap(StepStage::kFlightSoftware);
   if (m_tick == m_release_tick) releaseDrogues();  // deployment_sequence.cpp
+  clock.lap(StepStage::kSequence);
   recordTick();                                    // recording.cpp, snapshot_fill.cpp
+  clock.lap(StepStage::kRecording);
   if (endBeforeStep()) return;                     // run_end.cpp
+  clock.lap(StepStage::kChecks);
   applyForces();                                   // air_loads.cpp
+  clock.lap(StepStage::kAirLoads);
   const CapsuleSample before = m_sample;           // for the landing's interpolation
   m_world->step(m_h);                              // physics/physics_world.cpp
   ++m_tick;
+  clock.lap(StepStage::kPhysics);
   recordContacts();                                // contact_recording.cpp
+  clock.lap(StepStage::kContacts);
   sampleCapsule();                                 // capsule_sampling.cpp
+  clock.lap(StepStage::kSampling);
   if (!checkState()) return;                       // run_end.cpp, fault_check.cpp
+  clock.lap(StepStage::kChecks);
   updateMetrics();                                 // load_tracking.cpp
   endAtSurface(before);                            // run_end.cpp
+  clock.lap(StepStage::kMetrics);
+  if (m_options.profile) ++m_options.profile->steps;
 }
 
 CaseResult Simulation::run() {

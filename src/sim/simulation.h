@@ -21,6 +21,7 @@
 #include "sim/flight_phase.h"
 #include "sim/model.h"
 #include "sim/snapshot_sink.h"
+#include "sim/step_profile.h"
 #include "sim/timeseries_sink.h"
 
 namespace chutesim {
@@ -55,6 +56,8 @@ struct RunOptions {
   // "release" (physical), "bag_extraction" (the first main bag), "main_line_stretch" (the first).
   // Unset: the scene's <impose>, if any.
   std::optional<ImposeSpec> impose;
+  // The benchmark (issue 19): the time of each stage of the step is added here.
+  StepProfile* profile = nullptr;
 };
 
 // The events ImposedState knows.

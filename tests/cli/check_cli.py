@@ -144,6 +144,12 @@ check(bc.returncode == 0 and "1 thread" in bc.stdout and "speed-up 1 -> 2 thread
       "bench --campaign prints its per-thread-count lines and the speed-up")
 check(run("bench", "--campaign", "scenes/campaigns/drogue_failure.xml", "--threads", "0").returncode == 2,
       "bench --campaign with a bad thread list exits 2")
+# The step's breakdown (issue 19): every stage of Simulation::step, and their sum beside the whole.
+bs = run("bench", "scenes/drogue_failure.xml", "--repeats", "1")
+stages = ("deployment sequence", "navigation and flight software", "recording", "air loads", "physics (risers, Bullet)",
+          "contact records", "capsule air data", "fault check, run end", "loads and metrics")
+check(bs.returncode == 0 and all(s in bs.stdout for s in stages) and "sum" in bs.stdout and "per clock reading" in bs.stdout,
+      "bench prints the step stage by stage: " + bs.stdout[-400:])
 
 # A message quotes at most about 60 characters of the offending input (issue 13: one error line
 # repeated a 7 MB attribute value; a table path naming another file printed its first line).
