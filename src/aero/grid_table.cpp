@@ -59,6 +59,17 @@ bool parseNumber(std::string_view field, double* out, bool* finite) {
   throw InputError(SourceLoc{file, line, element}, message);
 }
 
+// The axis's spacing when it is even to 1e-9 of a step, else 0 (locate then searches).
+double evenStep(const std::vector<double>& axis) {
+  if (axis.size() < 2) return 0.0;
+  const double step = (axis.back() - axis.front()) / static_cast<double>(axis.size() - 1);
+  if (!(step > 0)) return 0.0;
+  for (size_t k = 0; k < axis.size(); ++k) {
+    if (std::abs(axis[k] - (axis.front() + static_cast<double>(k) * step)) > 1e-9 * step) return 0.0;
+  }
+  return step;
+}
+
 // 's' for messages, bounded (core/quoted_input.h): a header may be any file's first line.
 std::string quoted(std::string_view s) { return quotedInput(s); }
 
@@ -207,14 +218,18 @@ GridTable GridTable::parse(const std::string& text, const std::string& name, std
     const size_t col = static_cast<size_t>(source[axes.size() + v]);
     for (size_t k = 0; k < rows.size(); ++k) table.m_values[v][k] = rows[k].fields[col];
   }
+  for (int a = 0; a < table.m_naxes; ++a) table.m_step[a] = evenStep(table.m_axis[a]);
   return table;
 }
 
 namespace {
 
 // Cell index and weight on a strictly increasing axis, clamped to the ends: x lies in
-// [axis[i], axis[i + 1]] with weight t in [0, 1] on axis[i + 1].
-void locate(const std::vector<double>& axis, double x, size_t* i, double* t) {
+// [axis[i], axis[i + 1]] with weight t in [0, 1] on axis[i + 1]. An evenly spaced axis (`step` > 0)
+// guesses the cell from x and corrects the guess by the same comparisons a search makes, so the
+// cell (axis[i] <= x < axis[i + 1]) is the search's, bit for bit, in O(1) (issue 19: the tables
+// are looked up several times a step).
+void locate(const std::vector<double>& axis, double step, double x, size_t* i, double* t) {
   const size_t n = axis.size();
   if (!(x > axis.front())) {  // also catches NaN, which then yields the first value
     *i = 0;
@@ -226,10 +241,19 @@ void locate(const std::vector<double>& axis, double x, size_t* i, double* t) {
     *t = 1.0;
     return;
   }
-  const size_t hi = static_cast<size_t>(std::upper_bound(axis.begin(), axis.end(), x) - axis.begin());
-  *i = hi - 1;
-  *t = (x - axis[*i]) / (axis[hi] - axis[*i]);
+  size_t lo = 0;
+  if (step > 0) {
+    lo = std::min(static_cast<size_t>((x - axis.front()) / step), n - 2);
+    while (axis[lo + 1] <= x) ++lo;  // ends: axis.back() > x
+    while (axis[lo] > x) --lo;       // and axis.front() < x
+  } else {
+    lo = static_cast<size_t>(std::upper_bound(axis.begin(), axis.end(), x) - axis.begin()) - 1;
+  }
+  *i = lo;
+  *t = (x - axis[lo]) / (axis[lo + 1] - axis[lo]);
 }
+
+
 
 }  // namespace
 
@@ -253,18 +277,18 @@ double GridTable::eval(int value_index, double x, double y) const {
       ix1 = 0;
       tx = (w - xs.back()) / (span_end - xs.back());
     } else {
-      locate(xs, w, &ix0, &tx);
+      locate(xs, m_step[0], w, &ix0, &tx);
       ix1 = ix0 + 1;
     }
   } else {
-    locate(xs, x, &ix0, &tx);
+    locate(xs, m_step[0], x, &ix0, &tx);
     ix1 = ix0 + 1;
   }
 
   if (ny == 1) return v[ix0] + tx * (v[ix1] - v[ix0]);
   size_t iy0 = 0;
   double ty = 0.0;
-  locate(m_axis[1], y, &iy0, &ty);
+  locate(m_axis[1], m_step[1], y, &iy0, &ty);
   const size_t iy1 = iy0 + 1;
   const double lo = v[ix0 * ny + iy0] + ty * (v[ix0 * ny + iy1] - v[ix0 * ny + iy0]);
   const double hi = v[ix1 * ny + iy0] + ty * (v[ix1 * ny + iy1] - v[ix1 * ny + iy0]);

@@ -31,6 +31,7 @@ class GridTable {
  private:
   std::string m_name;
   std::vector<double> m_axis[2];
+  double m_step[2] = {0.0, 0.0};  // an evenly spaced axis's step (a direct cell index), else 0
   std::vector<std::vector<double>> m_values;  // [value][ix * ny + iy]
   int m_naxes = 1;
   double m_period = 0.0;

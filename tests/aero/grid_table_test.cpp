@@ -3,6 +3,12 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstdint>
+
+#include "core/number_format.h"
+#include "core/splitmix64.h"
+
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -101,6 +107,43 @@ TEST_CASE("grid table: tolerated formatting") {
   const GridTable t = GridTable::parse("Cmq , alpha_total_deg\r\n\r\n  +1e0, 0\r\n# note\r\n3.0E+00 ,2\r\n",
                                        "fmt.csv", {"alpha_total_deg"}, {"Cmq"});
   CHECK(t.eval(0, 1.0) == doctest::Approx(2.0).epsilon(kRoundOff));
+}
+
+TEST_CASE("grid table: an evenly spaced axis finds the searched cell, bit for bit, nodes included") {
+  // 0, 2.5, ..., 360 (the shipped alpha tables' spacing: 2.5 is not exact in binary multiples of
+  // 0.1 but is here; 0.1 steps are the inexact case, as the Mach axes' 0.2).
+  for (const double step : {2.5, 0.1, 0.2}) {
+    std::string csv = "x_deg,f\n";
+    std::vector<double> xs, fs;
+    for (int k = 0; k <= 144; ++k) {
+      xs.push_back(k * step);
+      fs.push_back(std::sin(0.37 * k) + 0.01 * k);
+      csv += formatNumber(xs.back()) + "," + formatNumber(fs.back()) + "\n";
+    }
+    const GridTable t = GridTable::parse(csv, "even.csv", {"x_deg"}, {"f"});
+    // The axis as the table read it (its text form): the reference's cells use the same values.
+    const std::vector<double>& axis = t.axis(0);
+    std::uint64_t state = 99;
+    for (int trial = 0; trial < 20000; ++trial) {
+      double x = axis.back() * static_cast<double>(splitMix64Next(state) >> 11) * 0x1.0p-53;
+      if (trial % 4 == 0) x = axis[static_cast<size_t>(trial / 4) % axis.size()];  // exactly on a node
+      if (trial % 4 == 1) x = std::nextafter(axis[static_cast<size_t>(trial / 4) % axis.size()], 0.0);
+      size_t i = 0;
+      while (i + 2 < axis.size() && axis[i + 1] <= x) ++i;  // the cell by a linear search
+      const double w = (x - axis[i]) / (axis[i + 1] - axis[i]);
+      double expected = 0;
+      if (!(x > axis.front())) {
+        expected = fs.front();
+      } else if (x >= axis.back()) {
+        expected = fs.back();
+      } else {
+        // The table's values as read back.
+        expected = t.eval(0, axis[i]) + w * (t.eval(0, axis[i + 1]) - t.eval(0, axis[i]));
+      }
+      CAPTURE(x);
+      CHECK(t.eval(0, x) == expected);
+    }
+  }
 }
 
 TEST_CASE("grid table: an optional axis is the second axis only when the header names it") {
