@@ -201,8 +201,8 @@ PhysicsWorld::PhysicsWorld(const PhysicsWorld& other) : PhysicsWorld(other.m_imp
       riser.pivot_b = from.pivot_b;
     } else {
       const RiserConstraint& c = *from.constraint;
-      riser.constraint = std::make_unique<RiserConstraint>(c, *m_impl->bodies[bodyHandle(c.getRigidBodyA())].rigid,
-                                                           *m_impl->bodies[bodyHandle(c.getRigidBodyB())].rigid);
+      riser.constraint = std::make_unique<RiserConstraint>(c, *m_impl->bodies[bodyHandle(c.bodyA())].rigid,
+                                                           *m_impl->bodies[bodyHandle(c.bodyB())].rigid);
     }
     riser.active = from.active;
     riser.step_peak_N = from.step_peak_N;
@@ -212,13 +212,6 @@ PhysicsWorld::PhysicsWorld(const PhysicsWorld& other) : PhysicsWorld(other.m_imp
     if (from.constraint) riser.pivot_a = from.pivot_a;
     m_impl->risers.push_back(std::move(riser));
   }
-  const btDiscreteDynamicsWorld& world = other.m_impl->world;
-  for (int i = 0; i < world.getNumConstraints(); ++i) {
-    const btTypedConstraint* c = world.getConstraint(i);
-    for (size_t r = 0; r < other.m_impl->risers.size(); ++r) {
-      if (other.m_impl->risers[r].constraint.get() == c) m_impl->world.addConstraint(m_impl->risers[r].constraint.get(), true);
-    }
-  }
   // Lines and shapes hold only state this project owns (no Bullet contact manifold): a value copy
   // steps on bit for bit.
   m_impl->shapes = other.m_impl->shapes;
@@ -226,9 +219,6 @@ PhysicsWorld::PhysicsWorld(const PhysicsWorld& other) : PhysicsWorld(other.m_imp
 }
 
 PhysicsWorld::~PhysicsWorld() {
-  for (auto& r : m_impl->risers) {
-    if (r.active && r.constraint) m_impl->world.removeConstraint(r.constraint.get());
-  }
   for (auto& b : m_impl->bodies) m_impl->world.removeRigidBody(b.rigid.get());
 }
 
@@ -249,8 +239,13 @@ int PhysicsWorld::addBody(const BodyDesc& desc) {
   btRigidBody& rb = *body.rigid;
   rb.setLinearVelocity(toBt(desc.velocity_mps));
   rb.setAngularVelocity(toBt(desc.orientation * desc.omega_body_radps));
-  // Gyroscopic terms are needed for the NESC tumbling-brick case (engine-notes.md).
-  rb.setFlags(rb.getFlags() | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
+  // Gyroscopic terms are needed for the NESC tumbling-brick case (engine-notes.md). A body whose
+  // principal moments are equal (a canopy's, a sphere's) has none: w x (I w) = I (w x w) = 0, and
+  // Bullet's implicit update would only add its round-off (issue 19: 8 % of a campaign's step).
+  const Vec3& m = body.axes.moments;
+  const bool spherical = m.x() == m.y() && m.y() == m.z();
+  rb.setFlags(spherical ? rb.getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY
+                       : rb.getFlags() | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
   rb.setActivationState(DISABLE_DEACTIVATION);
   // No collision pairs: group 0 and mask 0 (riser contact comes with its own shapes).
   m_impl->world.addRigidBody(&rb, 0, 0);
@@ -288,7 +283,6 @@ int PhysicsWorld::addRiser(int body_a, const Vec3& r_a_body, int body_b, const V
   Impl::Riser riser;
   riser.constraint = std::make_unique<RiserConstraint>(*a.rigid, toBt(pa), *b.rigid, toBt(pb), p);
   riser.active = true;
-  m_impl->world.addConstraint(riser.constraint.get(), true);
   m_impl->risers.push_back(std::move(riser));
   return static_cast<int>(m_impl->risers.size()) - 1;
 }
@@ -308,7 +302,7 @@ int PhysicsWorld::addRiserLine(int body_a, const Vec3& r_a_body, int body_b, con
 
 void PhysicsWorld::setBridle(int handle, const std::vector<BridleLeg>& legs_body) {
   Impl::Riser& r = m_impl->risers.at(static_cast<size_t>(handle));
-  const btRigidBody& a = r.constraint ? r.constraint->getRigidBodyA() : *m_impl->at(r.body_a).rigid;
+  const btRigidBody& a = r.constraint ? r.constraint->bodyA() : *m_impl->at(r.body_a).rigid;
   const Impl::Body* body = nullptr;
   for (const Impl::Body& b : m_impl->bodies) {
     if (b.rigid.get() == &a) body = &b;
@@ -325,7 +319,7 @@ void PhysicsWorld::setBridle(int handle, const std::vector<BridleLeg>& legs_body
 void PhysicsWorld::placeConfluences() {
   for (Impl::Riser& r : m_impl->risers) {
     if (!r.active || !r.bridle) continue;
-    const btRigidBody& a = r.constraint ? r.constraint->getRigidBodyA() : *m_impl->at(r.body_a).rigid;
+    const btRigidBody& a = r.constraint ? r.constraint->bodyA() : *m_impl->at(r.body_a).rigid;
     const btVector3 far = r.constraint ? r.constraint->endB() : toBt(r.line->firstNode());
     const btVector3 local = a.getWorldTransform().getBasis().transpose() * (far - a.getCenterOfMassPosition());
     const std::optional<Vec3> c = r.bridle->confluence(fromBt(local));
@@ -364,7 +358,6 @@ void PhysicsWorld::setAir(double density_kgpm3, const Vec3& wind_mps) {
 void PhysicsWorld::removeRiser(int handle) {
   Impl::Riser& r = m_impl->risers.at(static_cast<size_t>(handle));
   if (!r.active) return;
-  if (r.constraint) m_impl->world.removeConstraint(r.constraint.get());
   r.active = false;
 }
 
@@ -472,6 +465,9 @@ void PhysicsWorld::subStep(double h) {
   for (auto& r : m_impl->risers) {
     if (r.active && r.constraint) r.constraint->prepare(h);
   }
+  for (auto& r : m_impl->risers) {
+    if (r.active && r.constraint) r.constraint->applyForces();
+  }
   // Exactly one step of h (engine-notes.md: maxSubSteps 0); forces are cleared afterwards.
   m_impl->world.stepSimulation(h, 0);
 }
@@ -499,7 +495,7 @@ RiserState PhysicsWorld::riser(int handle) const {
   s.step_peak_N = std::max(r.step_peak_N, s.tension_N);
   if (r.bridle) {
     // The legs' shares of a unit pull along the riser's first segment, in body A's principal frame.
-    const btRigidBody& a = r.constraint ? r.constraint->getRigidBodyA() : *m_impl->at(r.body_a).rigid;
+    const btRigidBody& a = r.constraint ? r.constraint->bodyA() : *m_impl->at(r.body_a).rigid;
     const Vec3 next = r.line ? r.line->firstNode() : s.end_b_m;
     const Vec3 along = next - s.end_a_m;
     s.legs = static_cast<int>(r.bridle->legs().size());

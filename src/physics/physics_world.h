@@ -43,7 +43,7 @@ class PhysicsWorld {
   void addContactShape(int body, std::shared_ptr<const ContactShape> shape, const Vec3& origin_body_m);
   // The air the lines' nodes move through for the coming steps (their cross-flow drag).
   void setAir(double density_kgpm3, const Vec3& wind_mps);
-  // Removes a riser from the Bullet world (removeConstraint): a drogue release, or a re-rigging.
+  // Removes a riser: it pulls no more (a drogue release, or a re-rigging).
   void removeRiser(int riser);
   bool riserActive(int riser) const;
   // A riser that breaks (failure riser_break): from the first substep whose tension reaches

@@ -10,13 +10,15 @@ namespace chutesim {
 
 RiserConstraint::RiserConstraint(btRigidBody& a, const btVector3& pivot_a, btRigidBody& b,
                                  const btVector3& pivot_b, const RiserParams& params)
-    : btTypedConstraint(D6_CONSTRAINT_TYPE, a, b),
+    : m_a(&a),
+      m_b(&b),
       m_pivot_a(pivot_a),
       m_pivot_b(pivot_b),
       m_params(params) {}
 
 RiserConstraint::RiserConstraint(const RiserConstraint& other, btRigidBody& a, btRigidBody& b)
-    : btTypedConstraint(D6_CONSTRAINT_TYPE, a, b),
+    : m_a(&a),
+      m_b(&b),
       m_pivot_a(other.m_pivot_a),
       m_pivot_b(other.m_pivot_b),
       m_params(other.m_params),
@@ -25,17 +27,15 @@ RiserConstraint::RiserConstraint(const RiserConstraint& other, btRigidBody& a, b
       m_rb(other.m_rb),
       m_length(other.m_length),
       m_tension(other.m_tension),
-      m_impulse(other.m_impulse),
       m_twist(other.m_twist),
       m_twist_torque(other.m_twist_torque),
-      m_twist_impulse(other.m_twist_impulse),
       m_snatch_left_s(other.m_snatch_left_s),
       m_tau_s(other.m_tau_s) {}
 
 // From end A to end B, world axes, with the ends' lever arms.
 btVector3 RiserConstraint::separation(btVector3& ra, btVector3& rb) const {
-  const btRigidBody& a = getRigidBodyA();
-  const btRigidBody& b = getRigidBodyB();
+  const btRigidBody& a = bodyA();
+  const btRigidBody& b = bodyB();
   ra = a.getWorldTransform().getBasis() * m_pivot_a;
   rb = b.getWorldTransform().getBasis() * m_pivot_b;
   return (b.getCenterOfMassPosition() + rb) - (a.getCenterOfMassPosition() + ra);
@@ -43,8 +43,8 @@ btVector3 RiserConstraint::separation(btVector3& ra, btVector3& rb) const {
 
 // The riser's axial geometry and motion now, with the forces applied so far.
 RiserConstraint::Axial RiserConstraint::axial() const {
-  const btRigidBody& a = getRigidBodyA();
-  const btRigidBody& b = getRigidBodyB();
+  const btRigidBody& a = bodyA();
+  const btRigidBody& b = bodyB();
   Axial x;
   const btVector3 d = separation(x.ra, x.rb);
   x.length = d.length();
@@ -78,16 +78,14 @@ btScalar RiserConstraint::stepWanted(btScalar h) const {
 }
 
 void RiserConstraint::prepare(btScalar h) {
-  const btRigidBody& a = getRigidBodyA();
-  const btRigidBody& b = getRigidBodyB();
+  const btRigidBody& a = bodyA();
+  const btRigidBody& b = bodyB();
   const Axial x = axial();
   m_ra = x.ra;
   m_rb = x.rb;
   m_length = x.length;
   m_tension = 0;
-  m_impulse = 0;
   m_twist_torque = 0;
-  m_twist_impulse = 0;
   m_snatch_left_s = std::max<btScalar>(m_snatch_left_s - h, 0);
   if (!x.valid) return;
   m_axis = x.axis;
@@ -108,54 +106,29 @@ void RiserConstraint::prepare(btScalar h) {
   const btScalar tension = (k * x.stretch + kc * (x.stretch_rate + h * x.a_ext)) / (1 + kc * h * x.w);
   if (tension <= 0) return;
   m_tension = x.w > 0 ? std::min(tension, free_stretch / (h * h * x.w)) : tension;
-  m_impulse = m_tension * h;
 
   const btScalar kt = m_tension * m_params.twist_arm_m;
   if (kt > 0) {
     const btScalar wt = m_axis.dot(a.getInvInertiaTensorWorld() * m_axis) + m_axis.dot(b.getInvInertiaTensorWorld() * m_axis);
     m_twist_torque = kt * (m_twist + h * twist_rate) / (1 + kt * h * h * wt);
-    m_twist_impulse = m_twist_torque * h;
   }
 }
 
-void RiserConstraint::getInfo1(btConstraintInfo1* info) {
-  info->m_numConstraintRows = (m_impulse > 0 ? 1 : 0) + (m_twist_impulse != 0 ? 1 : 0);
-  info->nub = 0;
-}
-
-namespace {
-// One constraint row whose impulse is pinned to `impulse` by its limits.
-void pinnedRow(btTypedConstraint::btConstraintInfo2* info, int row, const btVector3& lin_a, const btVector3& ang_a,
-               const btVector3& lin_b, const btVector3& ang_b, btScalar impulse) {
-  const int o = row * info->rowskip;
-  for (int i = 0; i < 3; ++i) {
-    info->m_J1linearAxis[o + i] = lin_a[i];
-    info->m_J1angularAxis[o + i] = ang_a[i];
-    if (info->m_J2linearAxis) info->m_J2linearAxis[o + i] = lin_b[i];
-    if (info->m_J2angularAxis) info->m_J2angularAxis[o + i] = ang_b[i];
+// Tension: A pulled toward B and B toward A along the axis, at the ends; twist: equal and opposite
+// torques about the axis, turning A toward B's rotation.
+void RiserConstraint::applyForces() {
+  if (m_tension > 0) {
+    m_a->applyForce(m_axis * m_tension, m_ra);
+    m_b->applyForce(-m_axis * m_tension, m_rb);
   }
-  info->m_constraintError[row * info->rowskip] = 0;
-  info->cfm[row * info->rowskip] = 0;
-  info->m_lowerLimit[row * info->rowskip] = impulse;
-  info->m_upperLimit[row * info->rowskip] = impulse;
-}
-}  // namespace
-
-void RiserConstraint::getInfo2(btConstraintInfo2* info) {
-  int row = 0;
-  // Tension: the impulse pulls A toward B and B toward A along the riser axis.
-  if (m_impulse > 0) {
-    pinnedRow(info, row++, m_axis, m_ra.cross(m_axis), -m_axis, -m_rb.cross(m_axis), m_impulse);
-  }
-  // Twist: equal and opposite torques about the axis, turning A toward B's rotation.
-  if (m_twist_impulse != 0) {
-    const btVector3 zero(0, 0, 0);
-    pinnedRow(info, row++, zero, m_axis, zero, -m_axis, m_twist_impulse);
+  if (m_twist_torque != 0) {
+    m_a->applyTorque(m_axis * m_twist_torque);
+    m_b->applyTorque(-m_axis * m_twist_torque);
   }
 }
 
 btVector3 RiserConstraint::endB() const {
-  const btRigidBody& b = getRigidBodyB();
+  const btRigidBody& b = bodyB();
   return b.getCenterOfMassPosition() + b.getWorldTransform().getBasis() * m_pivot_b;
 }
 
@@ -165,7 +138,7 @@ RiserState RiserConstraint::state() const {
   s.taut = m_tension > 0;
   s.twist_rad = m_twist;
   s.twist_torque_Nm = m_twist_torque;
-  const btRigidBody& a = getRigidBodyA();
+  const btRigidBody& a = bodyA();
   const btVector3 pa = a.getCenterOfMassPosition() + a.getWorldTransform().getBasis() * m_pivot_a;
   const btVector3 pb = endB();
   s.end_a_m = Vec3(pa.x(), pa.y(), pa.z());

@@ -1,9 +1,12 @@
 #pragma once
-// A tension-only riser as a custom Bullet constraint (engine-notes.md: the form that worked).
-// Each step, prepare() solves the backward-Euler tension of the spring-damper along the riser axis,
-// including the relative acceleration the forces already applied would give, and the constraint then
-// offers Bullet one row whose impulse is pinned to that value through its limits (cfm 0). Slack
-// risers offer no row. A release is removeConstraint.
+// A tension-only riser between two Bullet bodies. Each step, prepare() solves the backward-Euler
+// tension of the spring-damper along the riser axis, including the relative acceleration the forces
+// already applied would give; applyForces() then applies it to both ends as forces for the step
+// (and the twist torque about the axis). Until issue 19 the tension went to Bullet as a constraint
+// row whose impulse was pinned to it by its limits (cfm 0, engine-notes.md's measured form): the
+// solver only applied that impulse, to both bodies, the same as the force applied over the step,
+// at the cost of its row setup, iterations and write-back (13 % of a campaign's step). Applied as
+// forces, the results differ by round-off only (1e-9 relative). A release removes the riser.
 //
 // Backward Euler on the stretch e = |pB - pA| - L0, with w the inverse effective mass along the axis:
 //   de'/dt = de/dt + h (a_ext - w T),  e' = e + h de'/dt,  T = k e' + c de'/dt
@@ -19,7 +22,7 @@
 // Line stretch (a snatch) is resolved on finer steps (snatch_timing.h), so the snatch peak c v
 // (massless riser, eq. of a two-body spring-damper) is resolved to about 1 %.
 //
-// Twist (a second row, angular only): the relative rotation theta of B about the axis is restored by
+// Twist (angular only): the relative rotation theta of B about the axis is restored by
 // k_t = T * twist_arm (multifilar pendulum, T r^2 / L), in the same backward-Euler form:
 //   tau = k_t (theta + h dtheta/dt) / (1 + k_t h^2 w_t),  w_t = u.(I_A^-1 + I_B^-1) u
 // so a slack riser carries no torque and keeps its twist.
@@ -29,7 +32,7 @@
 
 namespace chutesim {
 
-class RiserConstraint : public btTypedConstraint {
+class RiserConstraint {
  public:
   RiserConstraint(btRigidBody& a, const btVector3& pivot_a, btRigidBody& b, const btVector3& pivot_b,
                   const RiserParams& params);
@@ -38,14 +41,15 @@ class RiserConstraint : public btTypedConstraint {
 
   // Computes this step's tension from the bodies' current state and the forces applied so far.
   void prepare(btScalar h);
+  // Applies the tension prepare() found, and the twist torque, to both bodies for this step. Every
+  // riser is prepared before any applies (each sees only the other forces, as a solver row would).
+  void applyForces();
   // The substep this riser asks for in a step of h (h itself when no snatch is near): reads the
   // bodies' state and the forces applied so far, changes nothing.
   btScalar stepWanted(btScalar h) const;
 
-  void getInfo1(btConstraintInfo1* info) override;
-  void getInfo2(btConstraintInfo2* info) override;
-  void setParam(int, btScalar, int) override {}
-  btScalar getParam(int, int) const override { return 0; }
+  const btRigidBody& bodyA() const { return *m_a; }
+  const btRigidBody& bodyB() const { return *m_b; }
 
   RiserState state() const;
   // End A's point (body A principal frame, from its CG): a bridle's confluence moves it.
@@ -66,19 +70,19 @@ class RiserConstraint : public btTypedConstraint {
   btVector3 separation(btVector3& ra, btVector3& rb) const;
   // tau = min(1/(c w), 1/sqrt(k w)) of the axial mode, s.
 
+  btRigidBody* m_a;
+  btRigidBody* m_b;
   btVector3 m_pivot_a;  // body A principal frame, from its CG
   btVector3 m_pivot_b;
   RiserParams m_params;
-  // Geometry of this step, shared by prepare() and getInfo2().
+  // Geometry of this step, shared by prepare() and applyForces().
   btVector3 m_axis{0, 0, 1};   // unit vector from A's end to B's end
   btVector3 m_ra{0, 0, 0};     // world lever arms
   btVector3 m_rb{0, 0, 0};
   btScalar m_length = 0;
   btScalar m_tension = 0;
-  btScalar m_impulse = 0;
   btScalar m_twist = 0;          // rad, accumulated
   btScalar m_twist_torque = 0;   // N m
-  btScalar m_twist_impulse = 0;  // N m s
   btScalar m_snatch_left_s = 0;  // fine steps go on this much longer (s) after a line stretch
   btScalar m_tau_s = 0;          // the axial mode's time constant at the last line stretch
 };
