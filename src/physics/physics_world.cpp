@@ -307,6 +307,7 @@ void PhysicsWorld::setBridle(int handle, const std::vector<BridleLeg>& legs_body
   for (const Impl::Body& b : m_impl->bodies) {
     if (b.rigid.get() == &a) body = &b;
   }
+  if (body == nullptr) throw std::logic_error("bridle on a riser whose body is not in this world");
   std::vector<BridleLeg> principal = legs_body;
   for (BridleLeg& leg : principal) leg.anchor_m = body->axes.rotation.conjugate() * leg.anchor_m;
   r.bridle = std::make_shared<const Bridle>(std::move(principal));
