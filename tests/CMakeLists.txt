@@ -112,15 +112,21 @@ add_test(NAME first_hour
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_first_hour.py $<TARGET_FILE:chutesim>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/first_hour_work)
 
+# A Release-only end-to-end script (the tour, the second vehicle): the chutesim binary, the source
+# tree and a work folder of its own, under a ctest label.
+function(chutesim_release_script NAME SCRIPT LABEL)
+  if(NOT CHUTESIM_SANITIZE)
+    add_test(NAME ${NAME}
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/${SCRIPT} $<TARGET_FILE:chutesim>
+                     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/${NAME}_work)
+    set_tests_properties(${NAME} PROPERTIES LABELS ${LABEL})
+  endif()
+endfunction()
+
 # The README's ten-minute tour run as written, its quick start, pictures and links (issue 17):
 # `ctest -L tour`. The Release suite's only: it flies a campaign, a sweep and a video, at length
 # under the sanitizers, and every path it takes is in the suites both builds run.
-if(NOT CHUTESIM_SANITIZE)
-  add_test(NAME readme_tour
-           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_readme.py $<TARGET_FILE:chutesim>
-                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readme_work)
-  set_tests_properties(readme_tour PROPERTIES LABELS tour)
-endif()
+chutesim_release_script(readme_tour check_readme.py tour)
 
 # The module graph on every #include (docs/architecture.md): header-only edges the link cannot see.
 add_test(NAME module_graph COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_module_graph.py ${PROJECT_SOURCE_DIR})
@@ -130,9 +136,4 @@ add_test(NAME module_graph COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/t
 # own mesh and sweeps riser contact on zones named its own way. `ctest -L vehicle`. The Release
 # suite's only, like the tour: it flies the same code as the shipped vehicle, and what is new for
 # another mesh (the contact shape's and the renderer's zone rules) is in the unit suites both builds run.
-if(NOT CHUTESIM_SANITIZE)
-  add_test(NAME second_vehicle
-           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/check_second_vehicle.py $<TARGET_FILE:chutesim>
-                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/second_vehicle_work)
-  set_tests_properties(second_vehicle PROPERTIES LABELS vehicle)
-endif()
+chutesim_release_script(second_vehicle check_second_vehicle.py vehicle)

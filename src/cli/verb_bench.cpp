@@ -260,7 +260,7 @@ int verbBench(const Arguments& a) {
   if (a.positional().size() > 1) throw UsageError{"takes at most one SCENE"};
   const std::string path = a.positional().empty() ? "scenes/drogue_failure.xml" : a.positional()[0];
   const Model model = buildModel(readScenario(path));
-  const BenchReport r = benchmarkScene(model, repeats);
+  const BenchReport r = benchmarkScene(model, repeats, true);
   char line[800];
   std::snprintf(line, sizeof line,
                 "chutesim bench: %s\n"

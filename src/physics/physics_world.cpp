@@ -105,9 +105,9 @@ struct PhysicsWorld::Impl {
   std::vector<Body> bodies;
   struct Riser {
     std::unique_ptr<RiserConstraint> constraint;  // a two-point riser, or
-    std::unique_ptr<RiserLine> line;              // a line, stepped by step() between its ends:
-    int body_a = -1, body_b = -1;
-    btVector3 pivot_a{0, 0, 0}, pivot_b{0, 0, 0};  // principal frames, from the CGs
+    std::unique_ptr<RiserLine> line;              // a line, stepped by step() between its ends
+    int body_a = -1, body_b = -1;                 // either kind's bodies
+    btVector3 pivot_a{0, 0, 0}, pivot_b{0, 0, 0};  // its ends, principal frames, from the CGs (a bridle moves a's)
     bool active = false;
     double step_peak_N = 0;  // the largest tension over the last step's substeps
     double break_load_N = 0;  // > 0: breaks when its tension reaches this (setBreakLoad)
@@ -185,31 +185,23 @@ PhysicsWorld::PhysicsWorld(const PhysicsWorld& other) : PhysicsWorld(other.m_imp
     rb.setGravity(btVector3(0, 0, 0));
     m_impl->bodies.push_back(std::move(body));
   }
-  const auto bodyHandle = [&other](const btRigidBody& rb) {
-    for (size_t i = 0; i < other.m_impl->bodies.size(); ++i) {
-      if (other.m_impl->bodies[i].rigid.get() == &rb) return i;
-    }
-    throw std::logic_error("riser on a body outside its world");
-  };
   for (const Impl::Riser& from : other.m_impl->risers) {
     Impl::Riser riser;
     if (from.line) {
       riser.line = std::make_unique<RiserLine>(*from.line);
-      riser.body_a = from.body_a;
-      riser.body_b = from.body_b;
-      riser.pivot_a = from.pivot_a;
-      riser.pivot_b = from.pivot_b;
     } else {
-      const RiserConstraint& c = *from.constraint;
-      riser.constraint = std::make_unique<RiserConstraint>(c, *m_impl->bodies[bodyHandle(c.bodyA())].rigid,
-                                                           *m_impl->bodies[bodyHandle(c.bodyB())].rigid);
+      riser.constraint = std::make_unique<RiserConstraint>(*from.constraint, *m_impl->at(from.body_a).rigid,
+                                                           *m_impl->at(from.body_b).rigid);
     }
+    riser.body_a = from.body_a;
+    riser.body_b = from.body_b;
+    riser.pivot_a = from.pivot_a;
+    riser.pivot_b = from.pivot_b;
     riser.active = from.active;
     riser.step_peak_N = from.step_peak_N;
     riser.break_load_N = from.break_load_N;
     riser.broken = from.broken;
     riser.bridle = from.bridle;
-    if (from.constraint) riser.pivot_a = from.pivot_a;
     m_impl->risers.push_back(std::move(riser));
   }
   // Lines and shapes hold only state this project owns (no Bullet contact manifold): a value copy
@@ -282,6 +274,10 @@ int PhysicsWorld::addRiser(int body_a, const Vec3& r_a_body, int body_b, const V
   const Vec3 pb = b.axes.rotation.conjugate() * r_b_body;
   Impl::Riser riser;
   riser.constraint = std::make_unique<RiserConstraint>(*a.rigid, toBt(pa), *b.rigid, toBt(pb), p);
+  riser.body_a = body_a;
+  riser.body_b = body_b;
+  riser.pivot_a = toBt(pa);
+  riser.pivot_b = toBt(pb);
   riser.active = true;
   m_impl->risers.push_back(std::move(riser));
   return static_cast<int>(m_impl->risers.size()) - 1;
@@ -302,14 +298,9 @@ int PhysicsWorld::addRiserLine(int body_a, const Vec3& r_a_body, int body_b, con
 
 void PhysicsWorld::setBridle(int handle, const std::vector<BridleLeg>& legs_body) {
   Impl::Riser& r = m_impl->risers.at(static_cast<size_t>(handle));
-  const btRigidBody& a = r.constraint ? r.constraint->bodyA() : *m_impl->at(r.body_a).rigid;
-  const Impl::Body* body = nullptr;
-  for (const Impl::Body& b : m_impl->bodies) {
-    if (b.rigid.get() == &a) body = &b;
-  }
-  if (body == nullptr) throw std::logic_error("bridle on a riser whose body is not in this world");
+  const Impl::Body& body = m_impl->at(r.body_a);
   std::vector<BridleLeg> principal = legs_body;
-  for (BridleLeg& leg : principal) leg.anchor_m = body->axes.rotation.conjugate() * leg.anchor_m;
+  for (BridleLeg& leg : principal) leg.anchor_m = body.axes.rotation.conjugate() * leg.anchor_m;
   r.bridle = std::make_shared<const Bridle>(std::move(principal));
   placeConfluences();
 }
@@ -320,7 +311,7 @@ void PhysicsWorld::setBridle(int handle, const std::vector<BridleLeg>& legs_body
 void PhysicsWorld::placeConfluences() {
   for (Impl::Riser& r : m_impl->risers) {
     if (!r.active || !r.bridle) continue;
-    const btRigidBody& a = r.constraint ? r.constraint->bodyA() : *m_impl->at(r.body_a).rigid;
+    const btRigidBody& a = *m_impl->at(r.body_a).rigid;
     const btVector3 far = r.constraint ? r.constraint->endB() : toBt(r.line->firstNode());
     const btVector3 local = a.getWorldTransform().getBasis().transpose() * (far - a.getCenterOfMassPosition());
     const std::optional<Vec3> c = r.bridle->confluence(fromBt(local));
@@ -496,7 +487,7 @@ RiserState PhysicsWorld::riser(int handle) const {
   s.step_peak_N = std::max(r.step_peak_N, s.tension_N);
   if (r.bridle) {
     // The legs' shares of a unit pull along the riser's first segment, in body A's principal frame.
-    const btRigidBody& a = r.constraint ? r.constraint->bodyA() : *m_impl->at(r.body_a).rigid;
+    const btRigidBody& a = *m_impl->at(r.body_a).rigid;
     const Vec3 next = r.line ? r.line->firstNode() : s.end_b_m;
     const Vec3 along = next - s.end_a_m;
     s.legs = static_cast<int>(r.bridle->legs().size());

@@ -21,6 +21,7 @@
 #include "aero/capsule_aero.h"
 #include "aero/dryden_turbulence.h"
 #include "aero/wind_profile.h"
+#include "core/bridle.h"
 #include "core/source_loc.h"
 #include "core/vec.h"
 #include "scene/dispersion_spec.h"
@@ -71,7 +72,7 @@ struct RiserSpec {
 };
 
 // One leg of a canopy's bridle (issue 18): from its anchor on the structure to the confluence the
-// riser runs from (physics/bridle.h).
+// riser runs from (core/bridle.h).
 struct BridleLegSpec {
   Vec3 anchor_m = Vec3::Zero();  // structural frame
   double length_m = 0;           // taut length, anchor to confluence
@@ -105,6 +106,12 @@ struct ParachuteSpec {
   const std::vector<BridleLegSpec>& legs(std::size_t canopy) const {
     static const std::vector<BridleLegSpec> none;
     return canopy < canopy_legs.size() ? canopy_legs[canopy] : none;
+  }
+  // Its legs' geometry, anchors from `origin` (structural frame): the CG for the body's view.
+  std::vector<BridleLeg> bridle(std::size_t canopy, const Vec3& origin) const {
+    std::vector<BridleLeg> out;
+    for (const BridleLegSpec& leg : legs(canopy)) out.push_back({leg.anchor_m - origin, leg.length_m});
+    return out;
   }
   const Vec3& mortarDirection(std::size_t canopy) const {
     return canopy_mortar_directions.empty() ? mortar_direction : canopy_mortar_directions[canopy];

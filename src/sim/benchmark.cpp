@@ -18,7 +18,7 @@ double seconds(std::chrono::steady_clock::time_point a) {
 }
 }  // namespace
 
-BenchReport benchmarkScene(const Model& model, int repeats) {
+BenchReport benchmarkScene(const Model& model, int repeats, bool stages) {
   BenchReport r;
   r.wall_s = 1e300;
   std::map<int, long long> steps_with;  // body count -> steps flown with that many bodies
@@ -39,7 +39,7 @@ BenchReport benchmarkScene(const Model& model, int repeats) {
   r.real_time_factor = r.sim_time_s / r.wall_s;
 
   // The breakdown: one more flight, its stages timed.
-  {
+  if (stages) {
     RunOptions options;
     options.profile = &r.profile;
     const auto start = std::chrono::steady_clock::now();

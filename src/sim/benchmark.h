@@ -18,15 +18,16 @@ struct BenchReport {
   int risers = 0;
   double bare_us_per_step = 0;   // Bullet alone: the same bodies, no forces, no risers
   double ratio_to_bare = 0;
-  // One more flight with the stages of each step timed (sim/step_profile.h), and the cost of one
-  // clock reading, which perStep() takes off: the breakdown of the full world's step.
+  // With `stages`: one more flight with the stages of each step timed (sim/step_profile.h), and the
+  // cost of one clock reading, which perStep() takes off: the breakdown of the full world's step.
   StepProfile profile;
   double lap_cost_s = 0;
   double profiled_us_per_step = 0;  // that flight's whole step, readings included
 };
 
-// Flies the scene `repeats` times (best of) and steps the bare world as many steps.
-BenchReport benchmarkScene(const Model& model, int repeats);
+// Flies the scene `repeats` times (best of) and steps the bare world as many steps; with
+// `stages`, one more flight timed stage by stage (BenchReport::profile).
+BenchReport benchmarkScene(const Model& model, int repeats, bool stages = false);
 
 // Cost of one call of a strategy that predicts (paper IV.D: the predictor; the robust strategy),
 // fed the navigated states of a recorded drogue ride through the window: at the window's start

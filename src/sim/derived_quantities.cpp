@@ -102,6 +102,7 @@ DerivedQuantities deriveQuantities(const ScenarioSpec& scene, const CapsuleAero&
     std::size_t arm;  // in arms
     const ParachuteSpec* parachute;
     std::size_t canopy;
+    Bridle bridle;    // structural frame
   };
   std::vector<Bridled> bridled;
   for (const ParachuteSpec& p : scene.parachutes) {
@@ -115,7 +116,7 @@ DerivedQuantities deriveQuantities(const ScenarioSpec& scene, const CapsuleAero&
       }
       if (failed) continue;
       const double cds = p.stages.empty() ? 0.0 : p.stages.back().drag_area_m2;
-      if (!p.legs(i).empty()) bridled.push_back({arms.size(), &p, i});
+      if (!p.legs(i).empty()) bridled.push_back({arms.size(), &p, i, Bridle(p.bridle(i, Vec3::Zero()))});
       arms.emplace_back(p.attach_m[i] - v.cg(), cds);
       canopy_mass += p.canopy_mass_kg;
       d.drogue_drag_area_m2 += cds;
@@ -130,12 +131,9 @@ DerivedQuantities deriveQuantities(const ScenarioSpec& scene, const CapsuleAero&
   const auto bridledArms = [&](const Vec3& drag_dir) {
     for (const Bridled& b : bridled) {
       const ParachuteSpec& p = *b.parachute;
-      std::vector<BridleLeg> legs;
-      for (const BridleLegSpec& leg : p.legs(b.canopy)) legs.push_back({leg.anchor_m, leg.length_m});
-      const Bridle bridle(std::move(legs));
       Vec3 confluence = p.attach_m[b.canopy];
       for (int pass = 0; pass < kConfluencePasses; ++pass) {
-        if (const std::optional<Vec3> next = bridle.confluence(confluence + p.riser.length_m * drag_dir)) confluence = *next;
+        if (const std::optional<Vec3> next = b.bridle.confluence(confluence + p.riser.length_m * drag_dir)) confluence = *next;
       }
       arms[b.arm].first = confluence - v.cg();
     }

@@ -73,10 +73,7 @@ void Simulation::recordSnapshot() {
     r.segment_tension_N.clear();
     r.touching.clear();
     r.leg_anchors_m.clear();
-    if (!canopy.legs_body.empty()) {
-      const BodyState cap = m_world->body(m_capsule);
-      for (const BridleLeg& leg : canopy.legs_body) r.leg_anchors_m.push_back(cap.pointPosition(leg.anchor_m));
-    }
+    for (const BridleLeg& leg : canopy.legs_body) r.leg_anchors_m.push_back(c.position_m + c.attitude * leg.anchor_m);
     if (r.active) {
       const RiserState st = m_world->riser(canopy.riser);
       r.end_a_m = st.end_a_m;

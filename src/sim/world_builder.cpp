@@ -71,7 +71,7 @@ std::vector<Canopy> stowedCanopies(const ScenarioSpec& scene) {
       c.index = static_cast<int>(i);
       c.label = spec.name + "_" + std::to_string(i + 1);
       c.attach_body = spec.attach_m[i] - scene.vehicle.cg();
-      for (const BridleLegSpec& leg : spec.legs(i)) c.legs_body.push_back({leg.anchor_m - scene.vehicle.cg(), leg.length_m});
+      c.legs_body = spec.bridle(i, scene.vehicle.cg());
       c.leg_peak_N.assign(c.legs_body.size(), 0.0);
       std::vector<StageSpec> stages = spec.stages;
       for (const FailureSpec& f : scene.failures) {
