@@ -213,7 +213,8 @@ class PyStrategy {
         {"rate_hz", &S::rate_hz}, {"release_latency_s", &S::release_latency_s}, {"trigger_pct", &S::trigger_pct},
         {"pitch_band_pct", &S::pitch_band_pct}, {"pitch_rate_increasing", nullptr, &S::pitch_rate_increasing},
         {"fallback_after_s", &S::fallback_after_s}, {"predictor_step_s", &S::predictor_step_s},
-        {"predictor_max_steps", nullptr, &S::predictor_max_steps}, {"free_flight_horizon_s", &S::free_flight_horizon_s},
+        {"predictor_max_steps", nullptr, &S::predictor_max_steps},
+        {"predictor_march_step_s", &S::predictor_march_step_s}, {"free_flight_horizon_s", &S::free_flight_horizon_s},
         {"robust_ride_step_s", &S::robust_ride_step_s}, {"robust_candidate_spacing_s", &S::robust_candidate_spacing_s},
         {"robust_free_step_s", &S::robust_free_step_s}, {"robust_max_candidates", nullptr, &S::robust_max_candidates}};
     for (const auto& item : d) {

@@ -402,7 +402,8 @@ int Hud::textSize(int view_width, int view_height) {
   return std::clamp(static_cast<int>(std::lround(basis / 38.0)), 6, 40);
 }
 
-void Hud::draw(const Snapshot& snapshot, const RunLabel& label, int view_width, int view_height) {
+void Hud::draw(const Snapshot& snapshot, const RunLabel& label, int view_width, int view_height,
+               std::vector<PixelRect>* covered) {
   const int size = textSize(view_width, view_height);
   Painter painter(m_impl->atlas);
   const PanelExtent state = drawStatePanel(painter, snapshot, label, size);
@@ -419,6 +420,14 @@ void Hud::draw(const Snapshot& snapshot, const RunLabel& label, int view_width, 
     m_impl->atlas.clearDirty();
   }
   const auto& v = painter.vertices();
+  if (covered != nullptr) {
+    for (std::size_t i = 0; i + 2 < v.size(); i += 3) {
+      const float xa = std::min({v[i].x, v[i + 1].x, v[i + 2].x}), xb = std::max({v[i].x, v[i + 1].x, v[i + 2].x});
+      const float ya = std::min({v[i].y, v[i + 1].y, v[i + 2].y}), yb = std::max({v[i].y, v[i + 1].y, v[i + 2].y});
+      covered->push_back(PixelRect{static_cast<int>(std::floor(xa)), static_cast<int>(std::floor(ya)),
+                                   static_cast<int>(std::ceil(xb)), static_cast<int>(std::ceil(yb))});
+    }
+  }
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glEnable(GL_BLEND);

@@ -6,6 +6,9 @@
 #include <memory>
 #include <string>
 
+#include <vector>
+
+#include "render/pixel_rect.h"
 #include "render/run_label.h"
 #include "snapshot/snapshot.h"
 
@@ -19,8 +22,10 @@ class Hud {
   Hud(const Hud&) = delete;
   Hud& operator=(const Hud&) = delete;
 
-  // Draws over the current GL viewport, which is a view of `view_width` x `view_height` px.
-  void draw(const Snapshot& snapshot, const RunLabel& label, int view_width, int view_height);
+  // Draws over the current GL viewport, which is a view of `view_width` x `view_height` px. With
+  // `covered`, appends the box of every shape it drew (view px, rows top-down).
+  void draw(const Snapshot& snapshot, const RunLabel& label, int view_width, int view_height,
+            std::vector<PixelRect>* covered = nullptr);
 
   // The text size the HUD uses for a view, px (readable from 640x360 up).
   static int textSize(int view_width, int view_height);

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "render/edge_antialias.h"
 #include "render/fp_environment_guard.h"
 #include "render/gl_context.h"
 #include "render/hud.h"
@@ -31,16 +32,22 @@ struct Renderer::Impl {
   GlContext context;
   std::unique_ptr<SceneRenderer> scene;
   std::unique_ptr<Hud> hud;
-  GLuint fbo = 0, color_rb = 0, depth_rb = 0;
+  GLuint fbo = 0, color_rb = 0, depth_rb = 0;  // the multisampled target
   int samples = 0;
+  bool edge_pass = false;
+  EdgeAntialias edge;
+  std::vector<EdgeArea> edge_areas;   // this frame's views and insets
+  std::vector<std::uint8_t> keep;     // this frame's HUD, left as drawn by the edge pass
+  std::vector<PixelRect> hud_rects;
   Image image;
 
   Impl(int width, int height, const RendererAssets& assets, const MeshAsset& mesh)
       : context(width, height), image(width, height) {
     scene = std::make_unique<SceneRenderer>(mesh);
     hud = std::make_unique<Hud>(assets.font_path, assets.bold_font_path);
+    edge_pass = assets.antialias == Antialias::kEdge;
     // Multisampled offscreen target, resolved into framebuffer 0 (the OSMesa buffer) at endFrame.
-    if (assets.msaa_samples > 1) {
+    if (assets.antialias == Antialias::kMultisample && assets.msaa_samples > 1) {
       GLint max_samples = 0;
       glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
       samples = std::min(assets.msaa_samples, static_cast<int>(max_samples));
@@ -64,6 +71,19 @@ struct Renderer::Impl {
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
     }
     if (samples <= 1) samples = 0;
+  }
+
+  // Marks the HUD's rectangles of a view at (x0, y0) in `keep`, one pixel wider all round, so that
+  // no pixel the edge pass changes reads a HUD pixel as its neighbour.
+  void keepHud(int x0, int y0, int width, int height) {
+    for (const PixelRect& r : hud_rects) {
+      const int xa = std::max(x0 + r.x0 - 1, 0), xb = std::min(x0 + r.x1 + 1, width);
+      const int ya = std::max(y0 + r.y0 - 1, 0), yb = std::min(y0 + r.y1 + 1, height);
+      for (int y = ya; y < yb; ++y) {
+        std::fill(keep.begin() + static_cast<std::ptrdiff_t>(y) * width + xa,
+                  keep.begin() + static_cast<std::ptrdiff_t>(y) * width + std::max(xa, xb), std::uint8_t{1});
+      }
+    }
   }
 
   void releaseTarget() {
@@ -119,6 +139,10 @@ std::string Renderer::glDescription() const {
 
 int Renderer::msaaSamples() const { return m_impl->samples; }
 
+Antialias Renderer::antialias() const {
+  return m_impl->edge_pass ? Antialias::kEdge : m_impl->samples > 1 ? Antialias::kMultisample : Antialias::kNone;
+}
+
 CameraPose Renderer::cameraFor(const Snapshot& snapshot, const CameraSpec& camera, const Viewport& viewport) {
   return placeCamera(snapshot, camera, viewport.aspect());
 }
@@ -127,13 +151,15 @@ void Renderer::beginFrame() {
   FpEnvironmentGuard fp;
   Impl& im = *m_impl;
   im.context.makeCurrent();
-  glBindFramebuffer(GL_FRAMEBUFFER, im.fbo);
   glViewport(0, 0, width(), height());
   glDisable(GL_SCISSOR_TEST);
   glClearColor(0, 0, 0, 1);
   glClearDepth(1.0);
   glDepthMask(GL_TRUE);
+  glBindFramebuffer(GL_FRAMEBUFFER, im.fbo);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  im.edge_areas.clear();
+  if (im.edge_pass) im.keep.assign(static_cast<std::size_t>(width()) * height(), 0);
 }
 
 namespace {
@@ -162,6 +188,7 @@ void Renderer::drawView(const Snapshot& snapshot, const RunLabel& label, const C
   Impl& im = *m_impl;
   const int w = x1 - x0, h = y1 - y0;
   const int gl_y = height() - y1;  // GL counts rows from the bottom
+  glBindFramebuffer(GL_FRAMEBUFFER, im.fbo);
   glViewport(x0, gl_y, w, h);
   glScissor(x0, gl_y, w, h);
   glEnable(GL_SCISSOR_TEST);
@@ -169,7 +196,8 @@ void Renderer::drawView(const Snapshot& snapshot, const RunLabel& label, const C
   glClear(GL_DEPTH_BUFFER_BIT);
   const CameraPose pose = placeCamera(snapshot, camera, static_cast<double>(w) / h);
   im.scene->draw(snapshot, pose, x0, gl_y, w, h, label.tension_full_scale_N, options.parts);
-  if (options.hud) im.hud->draw(snapshot, label, w, h);
+  // The edge pass takes the view as a picture of its own (and an inset as another, a hole in it).
+  if (im.edge_pass) im.edge_areas.push_back(EdgeArea{PixelRect{x0, y0, x1, y1}, {}});
   if (options.capsule_inset && showsSmallCapsule(snapshot, pose, camera.capsule_radius_m, h)) {
     // The inset: 28 % of the view's height, below the HUD's dial and above its legend, in a light
     // frame two pixels wide (a scissored clear), the chase camera inside.
@@ -192,6 +220,21 @@ void Renderer::drawView(const Snapshot& snapshot, const RunLabel& label, const C
     chase.distance_m = kInsetChaseDistance_R * camera.capsule_radius_m;
     const CameraPose close = placeCamera(snapshot, chase, static_cast<double>(iw) / ih);
     im.scene->draw(snapshot, close, ix, gl_iy, iw, ih, label.tension_full_scale_N, options.parts);
+    if (im.edge_pass) {
+      const PixelRect box{ix - border, iy - border, ix + iw + border, iy + ih + border};
+      // The hole a pixel wider all round: no pixel of the view around it blends with its frame.
+      im.edge_areas.back().holes.push_back(PixelRect{box.x0 - 1, box.y0 - 1, box.x1 + 1, box.y1 + 1});
+      im.edge_areas.push_back(EdgeArea{box, {}});
+    }
+  }
+  // The HUD last, over the finished view (the inset sits clear of it). The edge pass leaves it as
+  // drawn: its text keeps the font's own antialiasing.
+  glViewport(x0, gl_y, w, h);
+  glScissor(x0, gl_y, w, h);
+  if (options.hud) {
+    im.hud_rects.clear();
+    im.hud->draw(snapshot, label, w, h, im.edge_pass ? &im.hud_rects : nullptr);
+    if (im.edge_pass) im.keepHud(x0, y0, width(), height());
   }
   glDisable(GL_SCISSOR_TEST);
 }
@@ -215,6 +258,7 @@ const Image& Renderer::endFrame() {
                 row);
   }
   for (std::size_t i = 3; i < im.image.rgba.size(); i += 4) im.image.rgba[i] = 255;
+  if (im.edge_pass) im.edge.apply(im.image, im.edge_areas, im.keep);
   return im.image;
 }
 

@@ -7,13 +7,15 @@
 //   r.drawView(snapshot, label, CameraSpec{CameraMode::kChase}, r.fullFrame());
 //   const Image& frame = r.endFrame();   // top-down RGBA8, valid until the next endFrame
 //
-// OSMesa (llvmpipe) 3.3 core profile, 4x MSAA resolved into the OSMesa buffer. No GL or FreeType
+// OSMesa (llvmpipe) 3.3 core profile; antialiased by a pass over the read-back frame
+// (edge_antialias.h), or by multisampling resolved into the OSMesa buffer, or not at all. No GL or FreeType
 // in this header. Every method saves the caller's floating-point environment and restores it, so
 // exceptions Mesa raises internally never trap the caller.
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "render/antialias.h"
 #include "render/camera.h"
 #include "render/font_atlas.h"
 #include "render/image.h"
@@ -39,7 +41,8 @@ struct RendererAssets {
   MeshPlacement capsule_mesh_placement;           // its coordinates in the structural frame (<mesh>)
   std::string font_path = kDefaultFontPath;       // HUD text
   std::string bold_font_path = kDefaultBoldFontPath;
-  int msaa_samples = 4;                           // 0 or 1 renders without multisampling
+  Antialias antialias = Antialias::kEdge;
+  int msaa_samples = 4;                           // with kMultisample; 0 or 1 renders without it
 };
 
 class Renderer {
@@ -70,9 +73,11 @@ class Renderer {
   // The radius of the sphere about `cg_m` (structural frame) that holds the capsule's mesh: what
   // CameraSpec::capsule_radius_m wants.
   double capsuleRadius(const Vec3& cg_m) const;
-  // "renderer / version" of the GL implementation, and the MSAA samples in use.
+  // "renderer / version" of the GL implementation, the MSAA samples in use (0 without), and the
+  // antialiasing in use (kNone if the one asked for could not be set up).
   std::string glDescription() const;
   int msaaSamples() const;
+  Antialias antialias() const;
 
  private:
   struct Impl;

@@ -86,13 +86,15 @@ typedef struct chutesim_sdr_settings {
   double pitch_band_pct;           /* 50: modified pitch-rate band (paper III.B) */
   int32_t pitch_rate_increasing;   /* 0: the pitch-rate condition wants it decreasing; 1: increasing */
   double fallback_after_s;         /* 3: modified falls back to the baseline condition after this in the window */
-  double predictor_step_s;         /* 0.025: the predictor's RK4 step (paper III.C) */
+  double predictor_step_s;         /* 0.025: between the predictor's energies (paper III.C) */
   int32_t predictor_max_steps;     /* 2000: bound on the predictor's march per frame */
   double free_flight_horizon_s;    /* 0 (required by robust): about half the free-flight pitch period */
   double robust_ride_step_s;       /* 0.15: robust ride under the drogues, RK4 step */
   double robust_candidate_spacing_s; /* 0.1: between robust candidate command times */
   double robust_free_step_s;       /* 0.3: longest RK4 step of each free flight */
   int32_t robust_max_candidates;   /* 64: bound on candidates per frame, at most 128 */
+  double predictor_march_step_s;   /* 0.1: the predictor's RK4 step, rounded down to a whole number of
+                                      predictor_step_s; the energies between from interpolated states */
 } chutesim_sdr_settings;
 
 /* One frame's input: the navigated state and where the release window stands. */

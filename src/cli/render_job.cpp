@@ -158,7 +158,8 @@ VideoReport renderVideo(const std::vector<RecordedRun>& runs, const VideoJob& jo
   assets.capsule_mesh_path = job.mesh_path;
   assets.capsule_mesh_placement = job.mesh_placement;
   assets.font_path = job.font_path;
-  assets.msaa_samples = job.msaa;
+  assets.antialias = job.antialiasing.mode;
+  assets.msaa_samples = job.antialiasing.msaa_samples;
   render::Renderer renderer(job.width, job.height, assets);
   render::CameraSpec camera;
   camera.mode = render::cameraModeNamed(job.camera).value_or(render::CameraMode::kChase);  // checked by the verb

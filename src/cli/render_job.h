@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/antialias_option.h"
 #include "render/run_label.h"
 #include "snapshot/snapshot.h"
 #include "sim/model.h"
@@ -46,7 +47,7 @@ struct VideoJob {
   std::string mesh_path, font_path;
   MeshPlacement mesh_placement;  // <mesh>'s unit, scale, axes and offset
   double distance_m = 0;         // --distance: the camera's, when positive (else by mode, in capsule radii)
-  int msaa = 4;             // multisamples per pixel; 0 or 1: none (faster, jagged edges)
+  Antialiasing antialiasing;     // the edge pass by default
   std::function<void(long done, long total)> progress;  // after each frame (may be empty)
 };
 

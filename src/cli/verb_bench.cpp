@@ -134,7 +134,7 @@ struct RenderBench {
   double wall_s = 0;
   double realTime() const { return static_cast<double>(video.frames) / wall_s / 30.0; }
 };
-RenderBench measureRender(const std::string& path, int width, int height, int msaa) {
+RenderBench measureRender(const std::string& path, int width, int height, const Antialiasing& aa) {
   namespace fs = std::filesystem;
   const Model model = buildModel(readScenario(path));
   const RecordedRun run = flyForRender(model, 1, model.scene.title);
@@ -142,7 +142,7 @@ RenderBench measureRender(const std::string& path, int width, int height, int ms
   job.width = width;
   job.height = height;
   job.fps = 30;
-  job.msaa = msaa;
+  job.antialiasing = aa;
   job.mesh_path = meshPathFor(model.scene);
   job.mesh_placement = model.scene.vehicle.mesh_placement;
   job.font_path = defaultFontPath();
@@ -157,12 +157,12 @@ RenderBench measureRender(const std::string& path, int width, int height, int ms
   return b;
 }
 
-int benchRender(const std::string& path, int width, int height, int msaa) {
-  const RenderBench b = measureRender(path, width, height, msaa);
+int benchRender(const std::string& path, int width, int height, const Antialiasing& aa) {
+  const RenderBench b = measureRender(path, width, height, aa);
   const VideoReport& r = b.video;
   const double frames = static_cast<double>(r.frames);
-  std::printf("chutesim bench --render: %s, %ld frames of %dx%d, %dx MSAA (%.1f s of video at 30 fps)\n", path.c_str(),
-              r.frames, width, height, msaa, frames / 30);
+  std::printf("chutesim bench --render: %s, %ld frames of %dx%d, antialiasing: %s (%.1f s of video at 30 fps)\n",
+              path.c_str(), r.frames, width, height, antialiasingName(aa).c_str(), frames / 30);
   std::printf("  drawing (render, read back)  %.1f frames/s, %.1f ms/frame\n", frames / r.render_s, 1e3 * r.render_s / frames);
   std::printf("  encoding (waiting on ffmpeg) %.1f frames/s, %.1f ms/frame\n", frames / std::max(r.encode_s, 1e-9),
               1e3 * r.encode_s / frames);
@@ -178,7 +178,8 @@ int benchAll(const std::string& scene_path, const std::string& campaign_path, co
   const BenchReport step = benchmarkScene(model, 3);
   const StrategyCallBench predictor = benchmarkStrategyCalls(model, "predictor");
   const StressBench stress = measureStress(stress_path, 2);
-  const RenderBench render = measureRender(scene_path, 1280, 720, 4);
+  const RenderBench render = measureRender(scene_path, 1280, 720, Antialiasing{});
+  const RenderBench multisampled = measureRender(scene_path, 1280, 720, Antialiasing{render::Antialias::kMultisample, 4});
   const std::vector<CampaignRun> campaign = measureCampaign(readScenario(campaign_path), cases, {1, 2});
   const double speedup = campaign[0].wall_s / campaign[1].wall_s;
   const double minutes_3000 = 3000.0 * campaign[1].wall_s / static_cast<double>(cases) / 60.0;
@@ -196,8 +197,9 @@ int benchAll(const std::string& scene_path, const std::string& campaign_path, co
   row("predictor, worst call across the window", m, predictor.worst_us / 20.0, "<= 1", predictor.worst_us <= 20.0);
   std::snprintf(m, sizeof m, "%.1f / %.2f us two-point", stress.lines.us_per_step, stress.two_point.us_per_step);
   row("riser lines per step / two-point risers", m, lines_ratio, "<= 3", lines_ratio <= 3.0);
-  std::snprintf(m, sizeof m, "%.1f frames/s / 30 real time", static_cast<double>(render.video.frames) / render.wall_s);
-  row("render + encode 1280x720 30 fps 4x MSAA / real time", m, render.realTime(), ">= 1.5", render.realTime() >= 1.5);
+  std::snprintf(m, sizeof m, "%.1f frames/s / 30 (4x MSAA: %.2f)", static_cast<double>(render.video.frames) / render.wall_s,
+                multisampled.realTime());
+  row("render + encode 1280x720 30 fps, edge AA / real time", m, render.realTime(), ">= 1.5", render.realTime() >= 1.5);
   std::snprintf(m, sizeof m, "%.1f s / %.1f s", campaign[1].wall_s, campaign[0].wall_s);
   row("campaign, 1 -> 2 threads (speed-up)", m, speedup, ">= 1.9", speedup >= 1.9);
   std::snprintf(m, sizeof m, "%.2f min / 3 min goal", minutes_3000);
@@ -219,7 +221,7 @@ const VerbSpec kBenchVerb{
         {"render", "", "benchmark rendering and encoding instead: 10 s of SCENE at 30 fps"},
         {"width", "W", "with --render: frame width (default 1280)"},
         {"height", "H", "with --render: frame height (default 720)"},
-        {"msaa", "N", "with --render: antialiasing samples (default 4)"},
+        antialiasOption(), msaaOption(),
         {"all", "", "every figure of the performance goals, each against its baseline measured in the same run"},
     },
     "Flies SCENE (default scenes/drogue_failure.xml) without recording and prints the cost per\n"
@@ -237,7 +239,7 @@ const VerbSpec kBenchVerb{
     {"chutesim bench --all [SCENE] [--cases N]",
      "chutesim bench --campaign SCENE [--cases N] [--threads LIST]",
      "chutesim bench --stress SCENE [--repeats N]",
-     "chutesim bench --render [SCENE] [--width W --height H] [--msaa N]"},
+     "chutesim bench --render [SCENE] [--width W --height H] [--antialias edge|msaa|none] [--msaa N]"},
     {"chutesim bench",
      "chutesim bench --all",
      "chutesim bench --campaign scenes/campaigns/drogue_failure.xml --cases 100 --threads 1,2",
@@ -255,7 +257,7 @@ int verbBench(const Arguments& a) {
   if (a.has("render")) {
     return benchRender(a.positional().empty() ? "scenes/drogue_failure.xml" : a.positional()[0],
                        static_cast<int>(a.boundedValue("width", 1280, 16, 8192)),
-                       static_cast<int>(a.boundedValue("height", 720, 16, 8192)), static_cast<int>(a.boundedValue("msaa", 4, 1, 16)));
+                       static_cast<int>(a.boundedValue("height", 720, 16, 8192)), readAntialiasing(a));
   }
   if (a.positional().size() > 1) throw UsageError{"takes at most one SCENE"};
   const std::string path = a.positional().empty() ? "scenes/drogue_failure.xml" : a.positional()[0];
@@ -292,6 +294,11 @@ int verbBench(const Arguments& a) {
                   (std::string(strategy) + ",").c_str(), p.start_us, p.calls, p.median_us, p.worst_us,
                   100 * p.frame_fraction, 1000 * p.period_s, p.worst_steps, p.max_steps, p.ns_per_step);
     std::cout << line;
+    if (std::string(strategy) == "predictor") {
+      std::printf("                              t_go against an RK4 step per energy (the paper's march): equal in %d of %d\n"
+                  "                              calls, at most %d energy steps apart; release now differs in %d\n",
+                  p.tgo_equal, p.calls, p.tgo_max_diff_steps, p.release_differs);
+    }
   }
   return 0;
 }

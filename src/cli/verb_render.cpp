@@ -76,7 +76,7 @@ const VerbSpec kRenderVerb{
          {"width", "W", "frame width in pixels, even (default 1280)"},
          {"height", "H", "frame height in pixels, even (default 720)"},
          {"fps", "F", "frames per second (default 30)"},
-         {"msaa", "N", "antialiasing samples per pixel, 0 (none, about twice as fast) to 8 (default 4)"},
+         antialiasOption(), msaaOption(),
          {"distance", "M", "the camera's distance in m (default by camera, in capsule radii: chase 8.1, side 22, canopies 7)"},
          {"camera", "chase|side|wide|canopies", "chase follows the capsule, side is a fixed side view, wide shows the whole cluster (with a close-up of the capsule when it is small), canopies looks up past the capsule at its canopies (default chase)"},
          {"start", "S", "first frame's time in s (default: 4 s before the window opens)"},
@@ -105,7 +105,7 @@ int verbRender(const Arguments& a) {
   job.height = dimension(a, "height", 720, 16, 4320);
   if (job.width % 2 || job.height % 2) throw UsageError{"--width and --height must be even (H.264 4:2:0)"};
   job.fps = dimension(a, "fps", 30, 1, 240);
-  job.msaa = dimension(a, "msaa", 4, 0, 8);
+  job.antialiasing = readAntialiasing(a);
   job.camera = a.value("camera").value_or("chase");
   if (!render::cameraModeNamed(job.camera)) {
     throw UsageError{"--camera must be chase, side, wide or canopies, got " + quotedInput(job.camera)};
@@ -180,8 +180,9 @@ int verbRender(const Arguments& a) {
                               : " at " + std::to_string(job.fps) + " fps, t = " + peopleNumber(r.start_s) + " to " +
                                     peopleNumber(r.end_s) + " s (" + peopleNumber(std::round(frames / job.fps * 10) / 10) +
                                     " s of video)\n")
-            << "  drawing " << peopleNumber(std::round(frames / std::max(r.render_s, 1e-9) * 10) / 10) << " frames/s, "
-            << "encoding " << peopleNumber(std::round(frames / std::max(r.encode_s, 1e-9) * 10) / 10) << " frames/s"
+            << "  drawing " << peopleNumber(std::round(frames / std::max(r.render_s, 1e-9) * 10) / 10) << " frames/s ("
+            << antialiasingName(job.antialiasing) << ")"
+            << (job.out.empty() ? "" : ", encoding " + peopleNumber(std::round(frames / std::max(r.encode_s, 1e-9) * 10) / 10) + " frames/s")
             << (job.frames_dir.empty() ? "" : ", PNG " + peopleNumber(std::round(frames / std::max(r.png_s, 1e-9) * 10) / 10) + " frames/s")
             << "\n";
   if (!job.out.empty()) std::cout << "  wrote " << job.out << "\n";

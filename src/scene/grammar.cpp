@@ -279,8 +279,12 @@ std::vector<ElementRule> buildRules() {
                         .def("decreasing"),
                     quantity("fallback_after", D::kTime, "Modified: baseline alone after this long in the window.")
                         .def("3 s").ge(0),
-                    quantity("predictor_step", D::kTime, "Predictor: RK4 step (default one 40 Hz frame).").def("0.025 s").ge(0.0005).le(0.1),
+                    quantity("predictor_step", D::kTime, "Predictor: time between the energies it compares (default one 40 Hz frame).").def("0.025 s").ge(0.0005).le(0.1),
                     integer("predictor_max_steps", "Predictor: bound on the march per frame.").def("2000").ge(10).le(100000),
+                    quantity("predictor_march_step", D::kTime,
+                             "Predictor: RK4 step of the march, rounded down to a whole number of predictor steps; "
+                             "the states between are interpolated.")
+                        .def("0.1 s").ge(0.0005).le(1),
                     quantity("latency_estimate", D::kTime,
                              "Predictor: the latency it biases by; -1 = the sequence's latency.").def("-1 s").ge(-1).le(1),
                     quantity("oracle_grid", D::kTime, "Oracle: spacing of the release commands tried.")

@@ -545,6 +545,7 @@ BuiltScenario buildScenario(const XmlNode& scene, const std::string& path) {
     rs.fallback_after_s = release.number("fallback_after");
     rs.predictor_step_s = release.number("predictor_step");
     rs.predictor_max_steps = static_cast<int>(release.integer("predictor_max_steps"));
+    rs.predictor_march_step_s = release.number("predictor_march_step");
     rs.latency_estimate_s = release.number("latency_estimate");
     rs.oracle_grid_s = release.number("oracle_grid");
     rs.loc = release.loc();

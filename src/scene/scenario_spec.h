@@ -183,8 +183,9 @@ struct ReleaseSpec {
   double pitch_band_pct = 50.0;       // modified pitch-rate band (paper III.B)
   std::string pitch_direction = "decreasing";
   double fallback_after_s = 3.0;      // modified: baseline alone after this long in the window
-  double predictor_step_s = 0.025;    // predictor RK4 step (one 40 Hz frame)
+  double predictor_step_s = 0.025;    // between the predictor's energies (one 40 Hz frame)
   int predictor_max_steps = 2000;
+  double predictor_march_step_s = 0.1;  // predictor RK4 step, a whole number of predictor steps
   double latency_estimate_s = -1.0;   // predictor's latency bias; < 0: the sequence's latency
   double oracle_grid_s = 0.025;       // oracle: spacing of the release commands tried
   SourceLoc loc;

@@ -49,6 +49,7 @@ void chutesim_sdr_default_settings(chutesim_sdr_settings* s) {
   s->fallback_after_s = modified.fallback_after_s;
   s->predictor_step_s = predictor.step_s;
   s->predictor_max_steps = predictor.max_steps;
+  s->predictor_march_step_s = predictor.march_step_s;
   s->free_flight_horizon_s = 0.0;  // vehicle-specific: no default
   s->robust_ride_step_s = robust.ride_step_s;
   s->robust_candidate_spacing_s = robust.candidate_spacing_s;

@@ -2,26 +2,26 @@
 // exceptions, no I/O; the only loops are the two integrations, each bounded by max_steps.
 #include "chutesim/sdr/predictor_strategy.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "sdr/integration_steps.h"
+#include "sdr/ride_march.h"
 
 namespace chutesim::sdr {
 namespace {
-
-// A latency remainder below this fraction of a step is rounding of latency_s / step_s (0.07 / 0.01
-// is 7.000000000000001), not a partial step to take.
-constexpr double kStepFraction = 1e-9;
 
 double energyOf(const PredictorParams& p, const RotState& s, double qbar_Pa) {
   // eq. 31 with the sign of eq. 30 (energy_metric.h).
   return rotationalEnergy(p.energy, qbar_Pa, s.alpha, s.beta, s.wy, s.wz);
 }
 
-// floor(span / step), clamped to [0, limit], computed in double so that no span overflows an int.
-int wholeSteps(double span_s, double step_s, int limit, bool* clipped) {
-  const double n = std::floor(span_s / step_s * (1.0 + kStepFraction));
-  *clipped = n > static_cast<double>(limit);
-  if (!(n > 0)) return 0;
-  return *clipped ? limit : static_cast<int>(n);
+// Energies per RK4 step of the march: march_step_s / step_s rounded down, in [1, max_steps]; a
+// march step that is not a finite number is one energy step (isfinite first: an ordered
+// comparison with a NaN raises FE_INVALID).
+int marchStride(const PredictorParams& p) {
+  if (!std::isfinite(p.march_step_s)) return 1;
+  return std::max(1, wholeSteps(p.march_step_s, p.step_s, std::max(1, p.max_steps)));
 }
 
 }  // namespace
@@ -66,9 +66,13 @@ Prediction predict(const PredictorParams& p, const RotState& start, double qbar_
   const double window = std::isfinite(window_left_s) && window_left_s > 0 ? window_left_s : 0.0;
   const int n_march = wholeSteps(window, h, limit, &clipped);
   if (clipped) out.hit_limit = true;
+  // REQ-PRED-11: RK4 steps every `stride` energies, the states between read from the march.
+  const int stride = marchStride(p);
+  RideMarch march(p.vehicle, s, qbar_Pa, vinf_mps, static_cast<double>(stride) * h, &out.steps,
+                  (n_march + stride - 1) / stride);
   for (int k = 1; k <= n_march; ++k) {
-    s = rk4Step(p.vehicle, s, qbar_Pa, vinf_mps, h);
     const double t = static_cast<double>(k) * h;
+    s = march.at(t);
     const double e = energyOf(p, s, qbar_Pa);
     if (e < out.energy_min_J) {
       out.energy_min_J = e;
@@ -76,7 +80,6 @@ Prediction predict(const PredictorParams& p, const RotState& start, double qbar_
     }
     if (sink) sink(context, PredictedPoint{t, s, e});
   }
-  out.steps += n_march;
   return out;
 }
 

@@ -1,10 +1,10 @@
 // The ride march with cubic Hermite dense output (ride_march.h).
 #include "sdr/ride_march.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "chutesim/math_constants.h"
-#include "sdr/integration_steps.h"
 
 namespace chutesim::sdr {
 namespace {
@@ -22,8 +22,13 @@ double hermite(double y0, double f0, double y1, double f1, double h, double thet
 }  // namespace
 
 RideMarch::RideMarch(const VehicleModel& m, const RotState& start, double qbar_Pa, double vinf_mps, double step_s,
-                     int* steps)
-    : m_model(m), m_qbar(qbar_Pa), m_v(vinf_mps), m_h(step_s), m_steps(steps) {
+                     int* steps, int max_nodes)
+    : m_model(m),
+      m_qbar(qbar_Pa),
+      m_v(vinf_mps),
+      m_h(step_s),
+      m_steps(steps),
+      m_max_nodes(std::max(max_nodes, 0)) {
   m_a.y = start;
   m_a.f = derivative(m, start, qbar_Pa, vinf_mps);
   m_b = m_a;
@@ -40,7 +45,7 @@ void RideMarch::advance() {
 RotState RideMarch::at(double t_s) {
   if (!(m_h > 0)) return m_a.y;
   // Take nodes until t_s lies in [a, b] (a = b = the start until the first node is taken).
-  while (t_s > m_b.t + kAtNode * m_h && m_nodes < kMaxIntegrationSteps) {
+  while (t_s > m_b.t + kAtNode * m_h && m_nodes < m_max_nodes) {
     advance();
     ++m_nodes;
   }

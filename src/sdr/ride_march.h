@@ -6,15 +6,18 @@
 // derivatives (the derivative at a node is the first stage of the step from it, so the dense
 // output costs no extra evaluation of the model). Flight-software rules: no allocation, bounded.
 #include "chutesim/sdr/simplified_dynamics.h"
+#include "sdr/integration_steps.h"
 
 namespace chutesim::sdr {
 
 class RideMarch {
  public:
   // The march from `start` (t = 0) with nodes every `step_s` seconds. `steps` counts the RK4 steps.
-  RideMarch(const VehicleModel& m, const RotState& start, double qbar_Pa, double vinf_mps, double step_s, int* steps);
-  // The state at `t_s` >= the last time asked for (the march only goes forward). At most
-  // kMaxIntegrationSteps nodes are ever taken (past them the last node's state is returned).
+  // At most `max_nodes` nodes are taken.
+  RideMarch(const VehicleModel& m, const RotState& start, double qbar_Pa, double vinf_mps, double step_s, int* steps,
+            int max_nodes = kMaxIntegrationSteps);
+  // The state at `t_s` >= the last time asked for (the march only goes forward). Past the last
+  // node allowed, the last node's state is returned.
   RotState at(double t_s);
 
  private:
@@ -28,7 +31,7 @@ class RideMarch {
   const VehicleModel& m_model;
   double m_qbar, m_v, m_h;
   int* m_steps;
-  int m_nodes = 0;
+  int m_nodes = 0, m_max_nodes;
   Node m_a, m_b;  // the nodes on either side of the last time asked for
 };
 

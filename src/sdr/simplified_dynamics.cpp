@@ -14,8 +14,8 @@ namespace {
 
 // The kinematics of eq. 5 divide by cos(beta) through tan(beta): the Euler sequence of eq. 2 is
 // singular at beta = +-90 deg. The dynamics evaluate every function of beta at beta clamped to
-// +-(pi/2 - kBetaMargin_rad), so tan(beta) stays below about 1e6 and finite; the state itself is
-// not changed. 1e-6 rad is far below any navigated or physical sideslip resolution, so the clamp
+// +-(pi/2 - kBetaMargin_rad), so tan(beta) = sin(beta) / cos(beta) stays below about 1e6 and
+// finite; the state itself is not changed. 1e-6 rad is far below any navigated or physical sideslip resolution, so the clamp
 // never acts in the motions of interest (|beta| of a few degrees under the drogues).
 constexpr double kBetaMargin_rad = 1e-6;
 
@@ -139,7 +139,8 @@ RotState derivative(const VehicleModel& m, const RotState& s, double qbar_Pa, do
 
   RotState d;
   // eq. 5: kinematics of the Euler sequence of eq. 2.
-  d.alpha = s.wy - (s.wx * ca + s.wz * sa) * std::tan(beta);
+  // tan(beta) from the sine and cosine already taken (no third transcendental per evaluation).
+  d.alpha = s.wy - (s.wx * ca + s.wz * sa) * (sb / cb);
   d.beta = s.wx * sa - s.wz * ca;
   // eq. 6: Euler's equations with the principal inertias.
   d.wx = (mx + s.wy * s.wz * (m.iyy_kgm2 - m.izz_kgm2)) / m.ixx_kgm2;

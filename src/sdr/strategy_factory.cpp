@@ -140,6 +140,9 @@ BuildStatus predictorParams(const VehicleData& v, const chutesim_sdr_settings& s
   BuildStatus status = checkCommon(s);
   if (!status.ok()) return status;
   if (!inRange(s.predictor_step_s, 0.0, kMaxDuration_s, true)) return bad(CHUTESIM_SDR_BAD_PARAMETER, "settings.predictor_step_s");
+  if (!inRange(s.predictor_march_step_s, 0.0, kMaxDuration_s, true)) {
+    return bad(CHUTESIM_SDR_BAD_PARAMETER, "settings.predictor_march_step_s");
+  }
   if (s.predictor_max_steps < 1 || s.predictor_max_steps > 1000000) {
     return bad(CHUTESIM_SDR_BAD_PARAMETER, "settings.predictor_max_steps");
   }
@@ -152,6 +155,7 @@ BuildStatus predictorParams(const VehicleData& v, const chutesim_sdr_settings& s
   p.latency_s = s.release_latency_s;
   p.step_s = s.predictor_step_s;
   p.max_steps = s.predictor_max_steps;
+  p.march_step_s = s.predictor_march_step_s;
   p.period_s = 1.0 / s.rate_hz;
   return {};
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <string>
@@ -105,6 +106,13 @@ StrategyCallBench benchmarkStrategyCalls(const Model& model, const std::string& 
   const CaseResult r = Simulation(model, options).run();
   const std::unique_ptr<sdr::Strategy> predictor = makeStrategy(model, strategy);
   if (!predictor) return b;
+  const bool is_predictor = strategy == "predictor";
+  sdr::PredictorParams fast, paper;
+  if (is_predictor) {
+    fast = predictorParams(model);
+    paper = fast;
+    paper.march_step_s = paper.step_s;
+  }
   b.period_s = 1.0 / model.scene.release.rate_hz;
   const double open = r.window_open_time_s, length = model.scene.sequence.window.length_s;
   std::vector<double> all, at_start, per_step_ns;
@@ -136,6 +144,16 @@ StrategyCallBench benchmarkStrategyCalls(const Model& model, const std::string& 
       steps = d.telemetry.predictor_steps;
     }
     (void)predictor->step(nav);
+    if (is_predictor) {
+      const sdr::RotState start{nav.alpha_rad, nav.beta_rad, nav.p_radps, nav.q_radps, nav.r_radps};
+      const double left = nav.window.time_to_close_s;
+      const double a = sdr::predict(fast, start, nav.qbar_Pa, nav.vinf_mps, left).t_go_s;
+      const double e = sdr::predict(paper, start, nav.qbar_Pa, nav.vinf_mps, left).t_go_s;
+      const int diff = static_cast<int>(std::lround(std::abs(a - e) / fast.step_s));
+      b.tgo_equal += diff == 0 ? 1 : 0;
+      b.tgo_max_diff_steps = std::max(b.tgo_max_diff_steps, diff);
+      b.release_differs += (a == 0.0) != (e == 0.0) ? 1 : 0;
+    }
     if (all.empty() || us > *std::max_element(all.begin(), all.end())) b.worst_steps = steps;
     b.max_steps = std::max(b.max_steps, steps);
     if (steps > 0) per_step_ns.push_back(1e3 * us / steps);

@@ -42,6 +42,11 @@ struct StrategyCallBench {
   int worst_steps = 0;         // RK4 steps of the model in the worst call
   int max_steps = 0;           // and the most in any call
   double ns_per_step = 0;      // median over the calls of the cost of one RK4 step
+  // The predictor only: its time to go against the paper's march (an RK4 step per energy,
+  // march_step_s = step_s) from the same states. REQ-PRED-11.
+  int tgo_equal = 0;            // calls whose time to go is the same
+  int tgo_max_diff_steps = 0;   // the largest difference, in energy steps
+  int release_differs = 0;      // calls where one releases now (t_go = 0) and the other does not
 };
 StrategyCallBench benchmarkStrategyCalls(const Model& model, const std::string& strategy);
 

@@ -77,6 +77,7 @@ FlightSoftwareData flightSoftwareData(const Model& model) {
   r.fallback_after_s = release.fallback_after_s;
   r.predictor_step_s = release.predictor_step_s;
   r.predictor_max_steps = release.predictor_max_steps;
+  r.predictor_march_step_s = release.predictor_march_step_s;
   // About one free-flight half period (II.D, eq. 25 with no drogue): the first swing after release.
   r.free_flight_horizon_s = 0.5 * d.period_free_alpha_s;
   // The ride is marched in 0.15 s steps and read between them (ride_march.h): the scores then agree

@@ -42,6 +42,7 @@ std::string flightSoftwareText(const FlightSoftwareData& data, const std::string
   line(out, "settings.fallback_after_s", s.fallback_after_s);
   line(out, "settings.predictor_step_s", s.predictor_step_s);
   line(out, "settings.predictor_max_steps", s.predictor_max_steps);
+  line(out, "settings.predictor_march_step_s", s.predictor_march_step_s);
   line(out, "settings.free_flight_horizon_s", s.free_flight_horizon_s);
   line(out, "settings.robust_ride_step_s", s.robust_ride_step_s);
   line(out, "settings.robust_candidate_spacing_s", s.robust_candidate_spacing_s);

@@ -16,6 +16,7 @@ inline PredictorParams linearParams() {
   p.vehicle = paperVehicle();
   p.energy = paperEnergy();
   p.step_s = 0.01;  // the step these tests' figures and bounds are stated for
+  p.march_step_s = p.step_s;  // the paper's march, an RK4 step per energy (REQ-PRED-11 tests the others)
   VehicleModel& m = p.vehicle;
   m.cm_alpha.n = 2;
   m.cm_alpha.x[0] = 90.0 * kDeg;

@@ -65,6 +65,7 @@ PredictorParams referencePredictor() {
 ReleaseSettings testSettings() {
   ReleaseSettings s;
   s.predictor_step_s = linearParams().step_s;
+  s.predictor_march_step_s = linearParams().march_step_s;
   s.free_flight_horizon_s = 2.9;
   return s;
 }
