@@ -1,5 +1,6 @@
 #include "render/video_encoder.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -50,8 +51,13 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, int f
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
 
+  // Close-on-exec: no other child (another encoder's ffmpeg) inherits this pipe's write end, which
+  // would keep this ffmpeg from ever seeing the end of its input. dup2 onto its standard input
+  // clears the flag there.
   int fds[2];
-  if (::pipe(fds) != 0) throw std::runtime_error(std::string("cannot make a pipe for ffmpeg: ") + std::strerror(errno));
+  if (::pipe2(fds, O_CLOEXEC) != 0) {
+    throw std::runtime_error(std::string("cannot make a pipe for ffmpeg: ") + std::strerror(errno));
+  }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);

@@ -20,7 +20,7 @@
 #include "core/number_format.h"
 #include "render/image.h"
 #include "render/renderer.h"
-#include "render/video_encoder.h"
+#include "render/queued_video_encoder.h"
 #include "sim/oracle.h"
 #include "sim/simulation.h"
 #include "sim/snapshot_file.h"
@@ -173,8 +173,9 @@ VideoReport renderVideo(const std::vector<RecordedRun>& runs, const VideoJob& jo
     }
   }
   const double full_scale_N = render::tensionFullScale(peak_N);
-  std::unique_ptr<render::VideoEncoder> video;
-  if (!job.out.empty()) video = std::make_unique<render::VideoEncoder>(job.out, job.width, job.height, job.fps);
+  // The encoder is fed from its own thread: ffmpeg takes one frame while the next is drawn.
+  std::unique_ptr<render::QueuedVideoEncoder> video;
+  if (!job.out.empty()) video = std::make_unique<render::QueuedVideoEncoder>(job.out, job.width, job.height, job.fps);
   if (!job.frames_dir.empty()) fs::create_directories(job.frames_dir);
 
   std::vector<render::RunLabel> labels;

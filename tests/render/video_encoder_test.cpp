@@ -9,16 +9,20 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "render/queued_video_encoder.h"
 #include "render/video_encoder.h"
 
 extern char** environ;
 
 namespace fs = std::filesystem;
+using chutesim::render::QueuedVideoEncoder;
 using chutesim::render::VideoEncoder;
 
 namespace {
@@ -131,4 +135,47 @@ TEST_CASE("video: bad sizes and rates are refused before ffmpeg starts") {
   CHECK_THROWS_AS(VideoEncoder("x.mp4", 33, 32, 10), std::invalid_argument);  // odd width: no 4:2:0
   CHECK_THROWS_AS(VideoEncoder("x.mp4", 0, 32, 10), std::invalid_argument);
   CHECK_THROWS_AS(VideoEncoder("x.mp4", 32, 32, 0), std::invalid_argument);
+}
+
+TEST_CASE("video: fed from its own thread, the same file as written directly, every frame in order") {
+  const fs::path dir = scratch("queued");
+  // x264 at one thread per encoder is deterministic: the same frames give the same bytes.
+  {
+    VideoEncoder direct((dir / "direct.mp4").string(), 96, 64, 10);
+    QueuedVideoEncoder queued((dir / "queued.mp4").string(), 96, 64, 10);
+    for (int k = 0; k < 40; ++k) {
+      const std::vector<std::uint8_t> f = frame(96, 64, k);
+      direct.write(f.data());
+      queued.write(f.data());  // the copy is taken: f may go before the writer is done with it
+    }
+    direct.finish();
+    queued.finish();
+    CHECK(queued.frames() == 40);
+  }
+  CHECK(probe(dir / "queued.mp4").at("nb_read_frames") == "40");
+  const auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  CHECK(bytes(dir / "queued.mp4") == bytes(dir / "direct.mp4"));
+}
+
+TEST_CASE("video: an encoder that fails on its thread says so from write or finish, naming the file") {
+  // ffmpeg cannot create a file in a folder that does not exist: it exits, the pipe breaks, and
+  // the writer's error must come out on the caller's thread (not a hang, not a crash).
+  const fs::path file = scratch("gone") / "no such folder" / "clip.mp4";
+  QueuedVideoEncoder video(file.string(), 64, 64, 10);
+  const std::vector<std::uint8_t> f = frame(64, 64, 0);
+  bool thrown = false;
+  std::string what;
+  try {
+    // Enough frames to outlast the pipe's buffer whatever ffmpeg does first.
+    for (int k = 0; k < 400; ++k) video.write(f.data());
+    video.finish();
+  } catch (const std::runtime_error& e) {
+    thrown = true;
+    what = e.what();
+  }
+  CHECK(thrown);
+  CHECK(what.find("clip.mp4") != std::string::npos);
 }
