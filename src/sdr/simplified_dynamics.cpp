@@ -15,8 +15,9 @@ namespace {
 // The kinematics of eq. 5 divide by cos(beta) through tan(beta): the Euler sequence of eq. 2 is
 // singular at beta = +-90 deg. The dynamics evaluate every function of beta at beta clamped to
 // +-(pi/2 - kBetaMargin_rad), so tan(beta) = sin(beta) / cos(beta) stays below about 1e6 and
-// finite; the state itself is not changed. 1e-6 rad is far below any navigated or physical sideslip resolution, so the clamp
-// never acts in the motions of interest (|beta| of a few degrees under the drogues).
+// finite; the state itself is not changed. 1e-6 rad is far below any navigated or physical
+// sideslip resolution, so the clamp never acts in the motions of interest (|beta| of a few
+// degrees under the drogues).
 constexpr double kBetaMargin_rad = 1e-6;
 
 // Below this speed of the attach point through the air the direction of eq. 1 is undefined; the

@@ -16,13 +16,6 @@ using namespace chutesim::sdr::test;
 
 namespace {
 
-
-
-struct Collected {
-  std::vector<PredictedPoint> points;
-};
-void collect(void* ctx, const PredictedPoint& pt) { static_cast<Collected*>(ctx)->points.push_back(pt); }
-
 // A fine reference of "the start state integrated by exactly L": classical RK4 at a step that
 // divides L exactly (L / n with n = 1000), so no partial step is involved.
 RotState integrateBy(const VehicleModel& m, RotState s, double latency) {

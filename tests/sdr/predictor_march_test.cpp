@@ -18,11 +18,6 @@ using namespace chutesim::sdr::test;
 
 namespace {
 
-struct Collected {
-  std::vector<PredictedPoint> points;
-};
-void collect(void* ctx, const PredictedPoint& pt) { static_cast<Collected*>(ctx)->points.push_back(pt); }
-
 // A coupled swing under one drogue (pitch, yaw and roll all moving).
 const RotState kSwing{150.0 * kDeg, 3.0 * kDeg, 0.05, 0.25, -0.08};
 constexpr double kWindow_s = 5.0;  // the CPAS window's length (paper IV.A)

@@ -1,6 +1,8 @@
 #pragma once
 // Shared conditions of the predictor tests: the steady descent under one drogue of vehicle.md and a
 // vehicle whose static tables are linear across the motion (paper II.A slopes and trims).
+#include <vector>
+
 #include "chutesim/sdr/predictor_strategy.h"
 #include "paper_vehicle.h"
 #include "strategy_test_support.h"  // kPi
@@ -10,6 +12,12 @@ namespace chutesim::sdr::test {
 constexpr double kDeg = kPi / 180.0;
 constexpr double kQbar = 2200.0;  // Pa, one-drogue descent at 8000 ft
 constexpr double kVinf = 68.0;    // m/s
+
+// A tool's sink of predict(): every point of the march (a test may allocate).
+struct Collected {
+  std::vector<PredictedPoint> points;
+};
+inline void collect(void* ctx, const PredictedPoint& pt) { static_cast<Collected*>(ctx)->points.push_back(pt); }
 
 inline PredictorParams linearParams() {
   PredictorParams p;
