@@ -253,8 +253,6 @@ void locate(const std::vector<double>& axis, double step, double x, size_t* i, d
   *t = (x - axis[lo]) / (axis[lo + 1] - axis[lo]);
 }
 
-
-
 }  // namespace
 
 double GridTable::eval(int value_index, double x, double y) const {

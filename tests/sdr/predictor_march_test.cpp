@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "chutesim/sdr/predictor_strategy.h"
-#include "paper_vehicle.h"
 #include "predictor_test_support.h"
 
 using namespace chutesim::sdr;
