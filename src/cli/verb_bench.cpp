@@ -2,7 +2,9 @@
 // | chutesim bench --stress SCENE [--repeats N] | chutesim bench --render [SCENE]
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -97,8 +99,16 @@ int benchCampaign(const Arguments& a) {
 
 // The riser-contact benchmark (issue 7): the stress scene with its riser lines against the same
 // scene with every riser two-point, per physics step, best of `repeats`.
+// With where the lines' time goes: their rows solved per physics step, what each costs, and what
+// the block elimination alone costs per row on a system of the same mean size (the floor of an
+// implicit line with that many nodes: every row is eliminated once per solve).
 struct StressBench {
   BenchReport lines, two_point;
+  double solves_per_line_step = 0;
+  double rows_per_step = 0;       // rows solved per physics step, all lines
+  double ns_per_row = 0;          // the lines' extra cost over the two-point scene, per row solved
+  double elimination_ns_per_row = 0;
+  double floor_ratio = 0;         // two-point plus the elimination alone of those rows, / two-point
 };
 StressBench measureStress(const std::string& path, int repeats) {
   const ScenarioSpec scene = readScenario(path);
@@ -106,7 +116,23 @@ StressBench measureStress(const std::string& path, int repeats) {
   for (ParachuteSpec& p : two_point.parachutes) p.riser.line.reset();
   const Model lines = buildModel(scene);
   if (!lines.hasRiserLines()) throw UsageError{"--stress " + path + ": no riser is a <line>"};
-  return StressBench{benchmarkScene(lines, repeats), benchmarkScene(buildModel(two_point), repeats)};
+  StressBench b{benchmarkScene(lines, repeats), benchmarkScene(buildModel(two_point), repeats)};
+  const LineWork& w = b.lines.lines;
+  if (w.steps <= 0 || w.solves <= 0 || b.lines.steps <= 0) return b;
+  b.solves_per_line_step = static_cast<double>(w.solves) / static_cast<double>(w.steps);
+  b.rows_per_step = static_cast<double>(w.rows_solved) / static_cast<double>(b.lines.steps);
+  b.ns_per_row = 1e3 * (b.lines.us_per_step - b.two_point.us_per_step) / b.rows_per_step;
+  const long mean_rows = std::max(2L, std::lround(static_cast<double>(w.rows_solved) / static_cast<double>(w.solves)));
+  b.elimination_ns_per_row = benchmarkBlockSolve_ns_per_row(static_cast<int>(mean_rows));
+  b.floor_ratio = (b.two_point.us_per_step + 1e-3 * b.rows_per_step * b.elimination_ns_per_row) / b.two_point.us_per_step;
+  return b;
+}
+
+void printLineWork(const StressBench& b) {
+  std::printf("  riser lines: %.2f solves per line step, %.0f rows solved per physics step, %.0f ns per row\n"
+              "  (the lines' extra time); the block elimination alone %.0f ns per row, so at this node count\n"
+              "  the elimination alone sets a floor of %.2f x two-point\n",
+              b.solves_per_line_step, b.rows_per_step, b.ns_per_row, b.elimination_ns_per_row, b.floor_ratio);
 }
 
 int benchStress(const std::string& path, int repeats) {
@@ -123,6 +149,7 @@ int benchStress(const std::string& path, int repeats) {
                 without.us_per_step, without.steps, without.wall_s, without.real_time_factor,
                 with.us_per_step / without.us_per_step);
   std::cout << line;
+  printLineWork(b);
   return 0;
 }
 
@@ -204,6 +231,7 @@ int benchAll(const std::string& scene_path, const std::string& campaign_path, co
   row("campaign, 1 -> 2 threads (speed-up)", m, speedup, ">= 1.9", speedup >= 1.9);
   std::snprintf(m, sizeof m, "%.2f min / 3 min goal", minutes_3000);
   row("3000 x 4 drogue-failure campaign, 2 threads (projected)", m, minutes_3000 / 3.0, "<= 1", minutes_3000 <= 3.0);
+  printLineWork(stress);
   return 0;
 }
 

@@ -14,9 +14,10 @@ void BlockTridiagonal::resize(int n) {
 
 // Forward: c_i = M_i^-1 U_i and d_i = M_i^-1 (r_i - L_i d_{i-1}) with M_i = D_i - L_i c_{i-1};
 // back: x_i = d_i - c_i x_{i+1}.
-void BlockTridiagonal::solve(std::vector<Vec3>& x) {
-  const size_t n = m_diag.size();
-  x.resize(n);
+void BlockTridiagonal::solve(std::vector<Vec3>& x, int coupled) {
+  x.resize(m_diag.size());
+  for (size_t i = static_cast<size_t>(coupled); i < m_diag.size(); ++i) x[i] = m_rhs[i];
+  const size_t n = static_cast<size_t>(coupled);
   if (n == 0) return;
   for (size_t i = 0; i < n; ++i) {
     Mat3 m = m_diag[i];

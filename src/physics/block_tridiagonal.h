@@ -20,7 +20,11 @@ class BlockTridiagonal {
   Mat3& upper(int i) { return m_upper[static_cast<size_t>(i)]; }
   Vec3& rhs(int i) { return m_rhs[static_cast<size_t>(i)]; }
   // Solves into x (resized to n). The blocks are left as they were; only the scratch is written.
-  void solve(std::vector<Vec3>& x);
+  // Rows from `coupled` on are taken to be identity rows that couple to nothing (diag I, lower and
+  // upper zero, and upper[coupled - 1] zero): their x is their rhs, and the elimination stops before
+  // them (a riser line's nodes still in the bag).
+  void solve(std::vector<Vec3>& x, int coupled);
+  void solve(std::vector<Vec3>& x) { solve(x, size()); }
 
  private:
   std::vector<Mat3> m_diag, m_lower, m_upper;

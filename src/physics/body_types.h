@@ -84,6 +84,21 @@ struct NodeContact {
 };
 
 // The line's shape and contacts after the last step.
+// What a riser line's steps have cost, counted (the benchmark's per-node figures, issue 19): its
+// steps, the linear solves they took (a step re-solves while the taut set, the pushing contacts or
+// the linearisation move), and the rows of those solves.
+struct LineWork {
+  long long steps = 0;
+  long long solves = 0;
+  long long rows_solved = 0;
+  LineWork& operator+=(const LineWork& o) {
+    steps += o.steps;
+    solves += o.solves;
+    rows_solved += o.rows_solved;
+    return *this;
+  }
+};
+
 struct RiserLineState {
   std::vector<Vec3> points_m;          // end A, the inner nodes, end B (world)
   std::vector<double> tension_N;       // per segment

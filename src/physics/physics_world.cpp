@@ -323,6 +323,14 @@ void PhysicsWorld::placeConfluences() {
 
 bool PhysicsWorld::isLine(int handle) const { return m_impl->risers.at(static_cast<size_t>(handle)).line != nullptr; }
 
+LineWork PhysicsWorld::lineWork() const {
+  LineWork w;
+  for (const Impl::Riser& r : m_impl->risers) {
+    if (r.line) w += r.line->work();
+  }
+  return w;
+}
+
 RiserLineState PhysicsWorld::riserLine(int handle) const {
   const Impl::Riser& r = m_impl->risers.at(static_cast<size_t>(handle));
   return r.line ? r.line->lineState() : RiserLineState{};

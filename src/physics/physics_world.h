@@ -36,6 +36,8 @@ class PhysicsWorld {
   void setBridle(int riser, const std::vector<BridleLeg>& legs_body);
   bool isLine(int riser) const;
   RiserLineState riserLine(int riser) const;  // empty for a two-point riser
+  // What every riser line stepped so far has cost, removed ones included (the benchmark's figures).
+  LineWork lineWork() const;
   // Its touching nodes after the last step, without copying the line (empty for a two-point riser).
   const std::vector<NodeContact>& riserContacts(int riser) const;
   // Gives a body a solid that riser lines collide with; `origin_body_m` is the shape frame's origin

@@ -119,17 +119,25 @@ void RiserLine::payoutPull(const LineEnd& b) {
   m_payout_pull_N = m_params.mass_per_length_kgpm * v * v * u;
 }
 
+// A contact's fields are written whole when it becomes a candidate; only the flags are reset.
 void RiserLine::findContacts(double h, const std::vector<PlacedShape>& shapes) {
-  for (Contact& c : m_contacts) c = Contact{};
+  for (Contact& c : m_contacts) c.candidate = c.active = false;
   if (shapes.empty()) return;
+  // Each shape's bounding sphere in world axes, placed once for all the nodes (the test below only
+  // culls: a node it keeps is judged by the shape's own query).
+  m_bound_centres_m.resize(shapes.size());
+  for (size_t k = 0; k < shapes.size(); ++k) {
+    m_bound_centres_m[k] = shapes[k].origin_m + shapes[k].rotation * shapes[k].shape->boundCentre();
+  }
   const int deployed = deployedCount();
   for (int i = 1; i <= deployed; ++i) {
     const size_t ii = static_cast<size_t>(i);
     Contact& c = m_contacts[ii];
-    for (const PlacedShape& ps : shapes) {
-      const Vec3 local = ps.rotation.transpose() * (m_x[ii] - ps.origin_m);
+    for (size_t k = 0; k < shapes.size(); ++k) {
+      const PlacedShape& ps = shapes[k];
       const double reach = kContactMargin + 2 * h * ((m_v[ii] - ps.velocity_mps).norm() + ps.turning_speed_mps);
-      if ((local - ps.shape->boundCentre()).norm() - ps.shape->boundRadius() - m_radius_m > reach) continue;
+      if ((m_x[ii] - m_bound_centres_m[k]).norm() - ps.shape->boundRadius() - m_radius_m > reach) continue;
+      const Vec3 local = ps.rotation.transpose() * (m_x[ii] - ps.origin_m);
       const ContactQuery q = ps.shape->query(local);
       const double gap = std::max(q.distance_m - m_radius_m, -h * kMaxRecoverySpeed);
       if (gap > reach || (c.candidate && gap >= c.gap_m)) continue;
@@ -156,13 +164,15 @@ void RiserLine::assemble(double h, const LineEnd& a, const LineEnd& b, const Vec
   const double kn = kContactStiffnessRatio * m_node_mass / (h * h);
   const Mat3 I = Mat3::Identity();
   // The segments' spring force at the start of the step, and their implicit blocks.
-  const auto pull = [&](int j) -> Vec3 {
+  static const Vec3 kNoPull = Vec3::Zero();
+  static const Mat3 kNoBlock = Mat3::Zero();
+  const auto pull = [&](int j) -> const Vec3& {
     const Segment& s = m_segments[static_cast<size_t>(j)];
-    return s.active ? s.pull : Vec3::Zero();
+    return s.active ? s.pull : kNoPull;
   };
-  const auto block = [&](int j) -> Mat3 {
+  const auto block = [&](int j) -> const Mat3& {
     const Segment& s = m_segments[static_cast<size_t>(j)];
-    return s.active ? s.a : Mat3::Zero();
+    return s.active ? s.a : kNoBlock;
   };
   // End A (row 0) and end B (row n): v' = v + h a + h W F(v').
   {
@@ -186,7 +196,8 @@ void RiserLine::assemble(double h, const LineEnd& a, const LineEnd& b, const Vec
       m_system.rhs(i) = b.velocity_mps + h * b.acceleration_mps2;
       continue;
     }
-    const Mat3 below = block(i - 1), above = block(i);
+    const Mat3& below = block(i - 1);
+    const Mat3& above = block(i);
     Mat3 d = m_node_mass * I + h * (below + above);
     Vec3 r = m_node_mass * (m_v[ii] + h * gravity) + h * (pull(i) - pull(i - 1));
     // Cross-flow drag, as an implicit damper on the velocity across the line relative to the air.
@@ -273,7 +284,9 @@ const LineForces& RiserLine::step(double h, const LineEnd& a, const LineEnd& b, 
   for (int j = 0; j < n; ++j) {
     Segment& s = m_segments[static_cast<size_t>(j)];
     const size_t jj = static_cast<size_t>(j);
-    s = Segment{};
+    // Only a segment that exists and pulls is read (its chord and linearisation written below).
+    s.active = false;
+    s.tension_N = 0;
     s.exists = j < deployed || (j == deployed && m_stowed == 0);
     if (!s.exists) continue;
     s.start = m_x[jj + 1] - m_x[jj];
@@ -287,15 +300,22 @@ const LineForces& RiserLine::step(double h, const LineEnd& a, const LineEnd& b, 
     s.active = taut(s, h, (s.start + h * (m_v[jj + 1] - m_v[jj])).norm());  // at the present velocities
   }
   findContacts(h, shapes);
+  // While the bag holds nodes, they and end B move with the bag and couple to nothing (assemble()).
+  const int coupled = m_stowed > 0 ? deployed + 1 : n + 1;
+  ++m_work.steps;
   for (int solve = 0; solve < kMaxSolves; ++solve) {
     assemble(h, a, b, gravity, air);
-    m_system.solve(m_solution);
+    m_system.solve(m_solution, coupled);
+    ++m_work.solves;
+    m_work.rows_solved += coupled;
     const bool sets_moved = updateActiveSets(h, solve + 1 < kFreeSolves);
     if (!sets_moved && linearisationHolds(h)) break;
     relinearise(h);
     if (solve + 1 == kMaxSolves) {  // the last sets found are the ones used: solve once more with them
       assemble(h, a, b, gravity, air);
-      m_system.solve(m_solution);
+      m_system.solve(m_solution, coupled);
+      ++m_work.solves;
+      m_work.rows_solved += coupled;
     }
   }
   finish(h);

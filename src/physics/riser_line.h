@@ -111,6 +111,7 @@ class RiserLine {
   // The touching nodes after the last step (lineState().contacts without copying the line).
   const std::vector<NodeContact>& contacts() const { return m_touching; }
   const RiserLineParams& params() const { return m_params; }
+  const LineWork& work() const { return m_work; }
 
  private:
   struct Contact {
@@ -163,6 +164,7 @@ class RiserLine {
   std::vector<Vec3> m_solution;
   std::vector<Segment> m_segments;
   std::vector<Contact> m_contacts;  // per point (only inner nodes touch)
+  std::vector<Vec3> m_bound_centres_m;  // scratch: each shape's bounding sphere's centre, world
   std::vector<NodeContact> m_touching;  // the active ones after the step, in node order
   double m_length_m = 0;                // along the line out of the bag, then to the bag
   std::vector<double> m_prev_normal_N, m_prev_slip_mps;  // friction's estimates, carried between steps
@@ -173,6 +175,7 @@ class RiserLine {
   double m_tau_s = 0;          // the axial time constant of that snatch
   BlockTridiagonal m_system;
   LineForces m_forces;
+  LineWork m_work;
 };
 
 }  // namespace chutesim

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "physics/block_tridiagonal.h"
 #include "physics/physics_world.h"
 #include "sim/flight_software.h"
 #include "sim/simulation.h"
@@ -35,6 +36,7 @@ BenchReport benchmarkScene(const Model& model, int repeats, bool stages) {
     r.steps = sim.result().steps;
     r.sim_time_s = sim.result().end_time_s;
     r.bodies = sim.bodyCount();
+    r.lines = sim.lineWork();
   }
   r.us_per_step = 1e6 * r.wall_s / static_cast<double>(std::max<long long>(r.steps, 1));
   r.real_time_factor = r.sim_time_s / r.wall_s;
@@ -72,6 +74,50 @@ BenchReport benchmarkScene(const Model& model, int repeats, bool stages) {
   r.bare_us_per_step = 1e6 * bare / static_cast<double>(std::max<long long>(r.steps, 1));
   r.ratio_to_bare = r.us_per_step / r.bare_us_per_step;
   return r;
+}
+
+double benchmarkBlockSolve_ns_per_row(int rows) {
+  // A taut line's blocks: segment j pulls along n_j (turning a little from one to the next) with
+  // the axial and geometric stiffness of a drogue riser in 40 segments at 2.5 ms (h K = h (k + c/h)
+  // n n^T + h (T / l)(I - n n^T)); nodes of 0.2 kg. The values only keep the system as conditioned
+  // as a line's: the elimination's work does not depend on them.
+  const double h = 2.5e-3, node_kg = 0.2, axial = h * (4e6 + 4e3 / h), geometric = h * 2e4;
+  std::vector<Mat3> block(static_cast<size_t>(rows));
+  for (size_t j = 0; j < block.size(); ++j) {
+    const double turn = 0.01 * static_cast<double>(j);
+    const Vec3 n(std::cos(turn), std::sin(turn), 0.1);
+    const Vec3 u = n.normalized();
+    block[j] = axial * u * u.transpose() + geometric * (Mat3::Identity() - u * u.transpose());
+  }
+  BlockTridiagonal system;
+  system.resize(rows);
+  for (int i = 0; i < rows; ++i) {
+    const size_t ii = static_cast<size_t>(i);
+    const Mat3 below = i > 0 ? block[ii - 1] : Mat3::Zero();
+    const Mat3 above = i + 1 < rows ? block[ii] : Mat3::Zero();
+    system.diag(i) = node_kg * Mat3::Identity() + h * (below + above);
+    system.lower(i) = -h * below;
+    system.upper(i) = -h * above;
+    system.rhs(i) = Vec3(1.0, 0.5 * i, -9.81 * h);
+  }
+  std::vector<Vec3> x;
+  double best = 1e300;
+  double sink = 0;  // read, so the solves are not optimised away
+  for (int round = 0; round < 3; ++round) {
+    long long solves = 0;
+    const auto start = std::chrono::steady_clock::now();
+    double wall = 0;
+    while (wall < 0.1) {
+      for (int k = 0; k < 100; ++k) {
+        system.solve(x);
+        sink += x.back().x();
+      }
+      solves += 100;
+      wall = seconds(start);
+    }
+    best = std::min(best, 1e9 * wall / static_cast<double>(solves * rows));
+  }
+  return std::isfinite(sink) ? best : 0.0;
 }
 
 namespace {

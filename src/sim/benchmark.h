@@ -3,6 +3,7 @@
 // the real-time factor of one case, and the ratio to a bare Bullet world with the same bodies.
 #include <string>
 
+#include "physics/body_types.h"
 #include "sim/model.h"
 #include "sim/step_profile.h"
 
@@ -16,6 +17,7 @@ struct BenchReport {
   double real_time_factor = 0;   // simulated seconds per wall second
   int bodies = 0;
   int risers = 0;
+  LineWork lines;                // what the riser lines cost over one flight (counts)
   double bare_us_per_step = 0;   // Bullet alone: the same bodies, no forces, no risers
   double ratio_to_bare = 0;
   // With `stages`: one more flight with the stages of each step timed (sim/step_profile.h), and the
@@ -28,6 +30,12 @@ struct BenchReport {
 // Flies the scene `repeats` times (best of) and steps the bare world as many steps; with
 // `stages`, one more flight timed stage by stage (BenchReport::profile).
 BenchReport benchmarkScene(const Model& model, int repeats, bool stages = false);
+
+// Cost of a riser line's block elimination alone (physics/block_tridiagonal.h), ns per row: a
+// system of `rows` rows shaped as a taut line's (mass plus segment blocks on the diagonal, the
+// segments' blocks off it), solved over and over, best of three rounds. The floor of a line's
+// solve, with no assembly, linearisation or contact around it.
+double benchmarkBlockSolve_ns_per_row(int rows);
 
 // Cost of one call of a strategy that predicts (paper IV.D: the predictor; the robust strategy),
 // fed the navigated states of a recorded drogue ride through the window: at the window's start

@@ -141,6 +141,7 @@ CaseResult Simulation::run() {
 }
 
 int Simulation::bodyCount() const { return m_world->bodyCount(); }
+LineWork Simulation::lineWork() const { return m_world->lineWork(); }
 
 const Canopy& Simulation::canopy(const std::string& label) const {
   for (const Canopy& c : m_canopies) {

@@ -13,6 +13,7 @@
 #include "core/deep_ptr.h"
 
 #include "nav/navigation.h"
+#include "physics/body_types.h"
 #include "chutesim/sdr/decision.h"
 #include "chutesim/sdr/strategy.h"
 #include "sim/capsule_sample.h"
@@ -93,6 +94,8 @@ class Simulation {
   // For tests: the bodies in the physics world now, and a canopy's riser tension (0 when its riser
   // is gone), drag area and position (NaN before it leaves the capsule), by label ("drogue_1").
   int bodyCount() const;
+  // What the riser lines have cost so far (the benchmark's per-node figures).
+  LineWork lineWork() const;
   double riserTension(const std::string& label) const;
   double canopyDragArea(const std::string& label) const;
   Vec3 canopyPosition(const std::string& label) const;
