@@ -245,7 +245,7 @@ const VerbSpec kBenchVerb{
         {"campaign", "SCENE", "benchmark a Monte Carlo campaign of this scene instead"},
         {"cases", "N", "with --campaign: cases (default 100)"},
         {"threads", "LIST", "with --campaign: comma-separated thread counts to compare (default 1,2)"},
-        {"stress", "SCENE", "benchmark a riser-contact scene: its riser lines against two-point risers, per step"},
+        {"stress", "SCENE", "benchmark a riser-contact scene: riser lines against two-point risers, and their cost per row solved"},
         {"render", "", "benchmark rendering and encoding instead: 10 s of SCENE at 30 fps"},
         {"width", "W", "with --render: frame width (default 1280)"},
         {"height", "H", "with --render: frame height (default 720)"},
