@@ -1,5 +1,7 @@
 #include "physics/block_tridiagonal.h"
 
+#include <algorithm>
+
 namespace chutesim {
 
 void BlockTridiagonal::resize(int n) {
@@ -16,8 +18,8 @@ void BlockTridiagonal::resize(int n) {
 // back: x_i = d_i - c_i x_{i+1}.
 void BlockTridiagonal::solve(std::vector<Vec3>& x, int coupled) {
   x.resize(m_diag.size());
-  for (size_t i = static_cast<size_t>(coupled); i < m_diag.size(); ++i) x[i] = m_rhs[i];
-  const size_t n = static_cast<size_t>(coupled);
+  const size_t n = static_cast<size_t>(std::clamp(coupled, 0, size()));
+  for (size_t i = n; i < m_diag.size(); ++i) x[i] = m_rhs[i];
   if (n == 0) return;
   for (size_t i = 0; i < n; ++i) {
     Mat3 m = m_diag[i];

@@ -83,7 +83,6 @@ struct NodeContact {
   double slip_mps = 0.0;        // sliding speed of the node over the surface
 };
 
-// The line's shape and contacts after the last step.
 // What a riser line's steps have cost, counted (the benchmark's per-node figures, issue 19): its
 // steps, the linear solves they took (a step re-solves while the taut set, the pushing contacts or
 // the linearisation move), and the rows of those solves.
@@ -99,6 +98,7 @@ struct LineWork {
   }
 };
 
+// The line's shape and contacts after the last step.
 struct RiserLineState {
   std::vector<Vec3> points_m;          // end A, the inner nodes, end B (world)
   std::vector<double> tension_N;       // per segment

@@ -43,6 +43,10 @@ constexpr double kTautMargin = 1e-9;
 
 Mat3 outer(const Vec3& n) { return n * n.transpose(); }
 
+// What a slack segment (one that does not pull) puts into the system.
+const Vec3 kNoPull = Vec3::Zero();
+const Mat3 kNoBlock = Mat3::Zero();
+
 }  // namespace
 
 RiserLine::RiserLine(const RiserLineParams& params, const LineEnd& a, const LineEnd& b) : m_params(params) {
@@ -164,8 +168,6 @@ void RiserLine::assemble(double h, const LineEnd& a, const LineEnd& b, const Vec
   const double kn = kContactStiffnessRatio * m_node_mass / (h * h);
   const Mat3 I = Mat3::Identity();
   // The segments' spring force at the start of the step, and their implicit blocks.
-  static const Vec3 kNoPull = Vec3::Zero();
-  static const Mat3 kNoBlock = Mat3::Zero();
   const auto pull = [&](int j) -> const Vec3& {
     const Segment& s = m_segments[static_cast<size_t>(j)];
     return s.active ? s.pull : kNoPull;

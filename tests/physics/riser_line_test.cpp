@@ -284,3 +284,35 @@ TEST_CASE("riser line: a slack line snapped taut round a drum at a snatch's spee
   CHECK(peak_normal > 1e3);
   CHECK(worst > -5e-3);
 }
+
+// A line paying out of its bag: each step solves the rows out of the bag only (end A, the nodes out
+// and the last one leaving; physics/block_tridiagonal.h, `coupled`), and then all of them with end B
+// once the bag is empty; its work (LineWork) counts exactly that.
+TEST_CASE("riser line: a line paying out of its bag solves only the rows out of it, and counts them") {
+  const int segments = 20;
+  RiserLineParams p = riserOfLength(10.0, segments);
+  p.stowed = true;
+  PointEnd a, b;
+  b.x = Vec3(0, 0, 0.01);
+  b.v = Vec3(0, 0, 30.0);  // the bag, drawn away at 30 m/s (kinematic)
+  RiserLine line(p, a.end(), b.end());
+  const double h = 2.5e-3;
+  LineWork before = line.work();
+  bool saw_partial = false, saw_empty = false;
+  for (int k = 0; k < 400; ++k) {
+    line.step(h, a.end(), b.end(), {}, Vec3(0, 0, -9.80665), LineAir{});
+    b.advance(h, Vec3::Zero());
+    const LineWork now = line.work();
+    const int stowed = line.lineState().stowed_nodes;
+    const long long rows = stowed > 0 ? segments - stowed : segments + 1;
+    CAPTURE(k);
+    CHECK(now.steps == before.steps + 1);
+    CHECK(now.solves > before.solves);
+    CHECK(now.rows_solved - before.rows_solved == (now.solves - before.solves) * rows);
+    saw_partial = saw_partial || (stowed > 0 && stowed < segments - 1);
+    saw_empty = saw_empty || stowed == 0;
+    before = now;
+  }
+  CHECK(saw_partial);
+  CHECK(saw_empty);
+}
