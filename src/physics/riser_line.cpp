@@ -72,6 +72,9 @@ RiserLine::RiserLine(const RiserLineParams& params, const LineEnd& a, const Line
   m_prev_normal_N.assign(points, 0.0);
   m_prev_slip_mps.assign(points, 0.0);
   m_system.resize(n + 1);
+  m_node_diag.assign(points, Mat3::Zero());
+  m_node_rhs.assign(points, Vec3::Zero());
+  m_coupling.assign(static_cast<size_t>(n), Mat3::Zero());
   m_length_m = pathLength();
 }
 
@@ -162,12 +165,46 @@ void RiserLine::findContacts(double h, const std::vector<PlacedShape>& shapes) {
   }
 }
 
-void RiserLine::assemble(double h, const LineEnd& a, const LineEnd& b, const Vec3& gravity, const LineAir& air) {
+// What of an inner node's row holds over the whole step (its solves change only the segments'
+// linearisation, the active sets and friction's estimates): its mass, the line's weight and momentum,
+// the cross-flow drag, and the bag's pull on the last node out.
+void RiserLine::prepareNodes(double h, const Vec3& gravity, const LineAir& air) {
+  const int deployed = deployedCount();
+  const Mat3 I = Mat3::Identity();
+  const bool drag = air.density_kgpm3 > 0 && m_params.drag_width_m > 0;
+  const double drag_per_speed = 0.5 * air.density_kgpm3 * m_params.drag_coefficient * m_params.drag_width_m * m_segment_length;
+  for (int i = 1; i <= deployed; ++i) {
+    const size_t ii = static_cast<size_t>(i);
+    Mat3 d = m_node_mass * I;
+    Vec3 r = m_node_mass * (m_v[ii] + h * gravity);
+    // Cross-flow drag, as an implicit damper on the velocity across the line relative to the air:
+    // h beta (I - u u^T), u along the line here (the chord between the node's neighbours), beta the
+    // drag per unit of that velocity.
+    if (drag) {
+      const Vec3 chord = m_x[ii + 1] - m_x[ii - 1];
+      const double cl = chord.norm();
+      const Vec3 u = cl > 1e-9 ? Vec3(chord * (1.0 / cl)) : Vec3::Zero();  // none: all of it is across
+      const Vec3 rel = m_v[ii] - air.wind_mps;
+      const double hb = h * drag_per_speed * (rel - u * u.dot(rel)).norm();
+      for (int row = 0; row < 3; ++row) {
+        d(row, row) += hb * (1.0 - u(row) * u(row));
+        for (int col = row + 1; col < 3; ++col) d(row, col) = d(col, row) = -hb * u(row) * u(col);
+      }
+      r += hb * (air.wind_mps - u * u.dot(air.wind_mps));
+    }
+    if (i == deployed && m_stowed > 0) r += h * m_payout_pull_N;
+    m_node_diag[ii] = d;
+    m_node_rhs[ii] = r;
+  }
+}
+
+void RiserLine::assemble(double h, const LineEnd& a, const LineEnd& b) {
   const int n = m_params.segments;
   const int deployed = deployedCount();
   const double kn = kContactStiffnessRatio * m_node_mass / (h * h);
   const Mat3 I = Mat3::Identity();
-  // The segments' spring force at the start of the step, and their implicit blocks.
+  // The segments' spring force at the start of the step, their implicit blocks h K, and the
+  // coupling -h K they put between their two points' rows.
   const auto pull = [&](int j) -> const Vec3& {
     const Segment& s = m_segments[static_cast<size_t>(j)];
     return s.active ? s.pull : kNoPull;
@@ -176,6 +213,7 @@ void RiserLine::assemble(double h, const LineEnd& a, const LineEnd& b, const Vec
     const Segment& s = m_segments[static_cast<size_t>(j)];
     return s.active ? s.a : kNoBlock;
   };
+  for (int j = 0; j < n; ++j) m_coupling[static_cast<size_t>(j)] = -h * block(j);
   // End A (row 0) and end B (row n): v' = v + h a + h W F(v').
   {
     const Mat3 wa = h * a.point_inverse_mass * block(0);
@@ -198,21 +236,10 @@ void RiserLine::assemble(double h, const LineEnd& a, const LineEnd& b, const Vec
       m_system.rhs(i) = b.velocity_mps + h * b.acceleration_mps2;
       continue;
     }
-    const Mat3& below = block(i - 1);
-    const Mat3& above = block(i);
-    Mat3 d = m_node_mass * I + h * (below + above);
-    Vec3 r = m_node_mass * (m_v[ii] + h * gravity) + h * (pull(i) - pull(i - 1));
-    // Cross-flow drag, as an implicit damper on the velocity across the line relative to the air.
-    if (air.density_kgpm3 > 0 && m_params.drag_width_m > 0) {
-      const Vec3 chord = m_x[ii + 1] - m_x[ii - 1];
-      const double cl = chord.norm();
-      const Mat3 across = cl > 1e-9 ? Mat3(I - outer(chord / cl)) : I;
-      const double speed = (across * (m_v[ii] - air.wind_mps)).norm();
-      const double beta = 0.5 * air.density_kgpm3 * m_params.drag_coefficient * m_params.drag_width_m * m_segment_length * speed;
-      d += h * beta * across;
-      r += h * beta * (across * air.wind_mps);
-    }
-    if (i == deployed && m_stowed > 0) r += h * m_payout_pull_N;
+    const Mat3& below = m_coupling[ii - 1];
+    const Mat3& above = m_coupling[ii];
+    Mat3 d = m_node_diag[ii] - (below + above);
+    Vec3 r = m_node_rhs[ii] + h * (pull(i) - pull(i - 1));
     const Contact& c = m_contacts[ii];
     if (c.active) {
       const Mat3 nn = outer(c.normal);
@@ -222,8 +249,8 @@ void RiserLine::assemble(double h, const LineEnd& a, const LineEnd& b, const Vec
            (h * c.damper_Nspm) * (tangent * c.surface_velocity);
     }
     m_system.diag(i) = d;
-    m_system.lower(i) = -h * below;
-    m_system.upper(i) = -h * above;
+    m_system.lower(i) = below;
+    m_system.upper(i) = above;
     m_system.rhs(i) = r;
   }
 }
@@ -305,8 +332,9 @@ const LineForces& RiserLine::step(double h, const LineEnd& a, const LineEnd& b, 
   // While the bag holds nodes, they and end B move with the bag and couple to nothing (assemble()).
   const int coupled = m_stowed > 0 ? deployed + 1 : n + 1;
   ++m_work.steps;
+  prepareNodes(h, gravity, air);
   for (int solve = 0; solve < kMaxSolves; ++solve) {
-    assemble(h, a, b, gravity, air);
+    assemble(h, a, b);
     m_system.solve(m_solution, coupled);
     ++m_work.solves;
     m_work.rows_solved += coupled;
@@ -314,7 +342,7 @@ const LineForces& RiserLine::step(double h, const LineEnd& a, const LineEnd& b, 
     if (!sets_moved && linearisationHolds(h)) break;
     relinearise(h);
     if (solve + 1 == kMaxSolves) {  // the last sets found are the ones used: solve once more with them
-      assemble(h, a, b, gravity, air);
+      assemble(h, a, b);
       m_system.solve(m_solution, coupled);
       ++m_work.solves;
       m_work.rows_solved += coupled;
@@ -425,10 +453,17 @@ void RiserLine::linearise(Segment& s, double h, const Vec3& dv_lin) const {
   const Vec3 chord = s.start + h * dv_lin;
   const double length = chord.norm();
   if (length <= 1e-9) return;  // the ends meet: keep the last linearisation (a slack segment)
-  s.n = chord / length;
+  const double inverse_length = 1.0 / length;
+  s.n = chord * inverse_length;
   const double tension = tensionAt(s, h, length);
-  const Mat3 nn_t = outer(s.n);
-  s.a = h * ((m_k + m_c / h) * nn_t + (std::max(tension, 0.0) / length) * (Mat3::Identity() - nn_t));
+  // h K = alpha n n^T + beta I: beta the geometric stiffness's, alpha the axial's less it.
+  const double beta = h * std::max(tension, 0.0) * inverse_length;
+  const double alpha = (h * m_k + m_c) - beta;
+  for (int r = 0; r < 3; ++r) {
+    const double an = alpha * s.n(r);
+    s.a(r, r) = an * s.n(r) + beta;
+    for (int c = r + 1; c < 3; ++c) s.a(r, c) = s.a(c, r) = an * s.n(c);
+  }
   s.pull = tension * s.n - s.a * dv_lin;
 }
 
@@ -458,8 +493,8 @@ bool RiserLine::linearisationHolds(double h) const {
     const Vec3 chord = s.start + h * dv;
     const double length = chord.norm();
     if (length <= 1e-9) continue;
-    const Vec3 exact = tensionAt(s, h, length) * (chord / length);
-    if ((exact - (s.pull + s.a * dv)).norm() > tolerance_N) return false;
+    const Vec3 exact = (tensionAt(s, h, length) / length) * chord;
+    if ((exact - (s.pull + s.a * dv)).squaredNorm() > tolerance_N * tolerance_N) return false;
   }
   return true;
 }

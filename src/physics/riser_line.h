@@ -141,7 +141,8 @@ class RiserLine {
   void payOut(const LineEnd& b);
   void payoutPull(const LineEnd& b);
   void findContacts(double h, const std::vector<PlacedShape>& shapes);
-  void assemble(double h, const LineEnd& a, const LineEnd& b, const Vec3& gravity, const LineAir& air);
+  void prepareNodes(double h, const Vec3& gravity, const LineAir& air);
+  void assemble(double h, const LineEnd& a, const LineEnd& b);
   bool updateActiveSets(double h, bool may_leave);
   void linearise(Segment& s, double h, const Vec3& dv_lin) const;
   void relinearise(double h);
@@ -165,6 +166,11 @@ class RiserLine {
   std::vector<Segment> m_segments;
   std::vector<Contact> m_contacts;  // per point (only inner nodes touch)
   std::vector<Vec3> m_bound_centres_m;  // scratch: each shape's bounding sphere's centre, world
+  // Scratch of a step: each inner node's row as far as it holds over the step (prepareNodes()), and
+  // each segment's coupling -h K between its points' rows in the present solve.
+  std::vector<Mat3> m_node_diag;
+  std::vector<Vec3> m_node_rhs;
+  std::vector<Mat3> m_coupling;
   std::vector<NodeContact> m_touching;  // the active ones after the step, in node order
   double m_length_m = 0;                // along the line out of the bag, then to the bag
   std::vector<double> m_prev_normal_N, m_prev_slip_mps;  // friction's estimates, carried between steps

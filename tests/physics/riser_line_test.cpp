@@ -316,3 +316,47 @@ TEST_CASE("riser line: a line paying out of its bag solves only the rows out of 
   CHECK(saw_partial);
   CHECK(saw_empty);
 }
+
+// Cross-flow drag: a line held taut between two fixed points, without gravity, in a wind across
+// it, takes the sag of a string under a uniform load w = 1/2 rho Cd d V^2 per length, w L^2 / (8 T)
+// at mid-span (its nodes carry w L / N each, whose funicular polygon has its vertices on that
+// parabola), with T the tension of the line's stretch plus the length the sag adds, 8 delta^2 /
+// (3 L) (the parabolic cable's; Irvine, "Cable Structures", 1981, ch. 1). Wind along the line pulls
+// it nowhere.
+TEST_CASE("riser line: cross-flow drag sags a taut line as a uniform load, w L^2 / (8 T), and wind along it does not") {
+  // A 0.1 % stretch between the ends (1.2 kN) and what the sag adds: T = 1.36 kN, a sag of 13 cm.
+  const double rest = 20.0, span = 1.001 * rest;
+  RiserLineParams p = riserOfLength(rest, 20);
+  p.drag_width_m = 0.05;
+  p.drag_coefficient = 1.2;
+  PointEnd a, b;
+  b.x = Vec3(span, 0, 0);
+  const double rho = 1.2, wind = 10.0, h = 2.5e-3;
+  const double w = 0.5 * rho * p.drag_coefficient * p.drag_width_m * wind * wind;  // N/m
+  const double k = p.riser.stiffness_Npm;
+  // The closed form, its tension and sag solved together (a fixed point, converged in a few rounds).
+  double sag = 0, tension = 0;
+  for (int round = 0; round < 50; ++round) {
+    tension = k * (span + 8.0 * sag * sag / (3.0 * span) - rest);
+    sag = w * span * span / (8.0 * tension);
+  }
+  const auto midNode = [&](const Vec3& wind_mps) {
+    RiserLine line(p, a.end(), b.end());
+    for (int step = 0; step < static_cast<int>(3.0 / h); ++step) {
+      line.step(h, a.end(), b.end(), {}, Vec3::Zero(), LineAir{rho, wind_mps});
+    }
+    return line.lineState().points_m[10];
+  };
+  const Vec3 across = midNode(Vec3(0, wind, 0));
+  MESSAGE("mid-span sag " << across.y() << " m, closed form " << sag << " m at T = " << tension << " N");
+  // 1 %: what the closed form leaves out is of second order in the sag's slope at the ends
+  // (4 delta / L = 2.6 %: the load's tilt off the line and the tension's change along it, 7e-4).
+  // Measured 0.07 %.
+  CHECK(across.y() == doctest::Approx(sag).epsilon(0.01));
+  CHECK(std::abs(across.z()) < 1e-9);
+  CHECK(std::abs(across.x() - 0.5 * span) < 1e-3 * sag);
+  const Vec3 along = midNode(Vec3(wind, 0, 0));
+  CHECK(std::abs(along.x() - 0.5 * span) < 1e-3 * sag);  // no drag along it, to push the nodes downwind
+  CHECK(std::abs(along.y()) < 1e-9);
+  CHECK(std::abs(along.z()) < 1e-9);
+}
