@@ -333,20 +333,18 @@ const LineForces& RiserLine::step(double h, const LineEnd& a, const LineEnd& b, 
   const int coupled = m_stowed > 0 ? deployed + 1 : n + 1;
   ++m_work.steps;
   prepareNodes(h, gravity, air);
-  for (int solve = 0; solve < kMaxSolves; ++solve) {
+  const auto solveOnce = [&] {
     assemble(h, a, b);
     m_system.solve(m_solution, coupled);
     ++m_work.solves;
     m_work.rows_solved += coupled;
+  };
+  for (int solve = 0; solve < kMaxSolves; ++solve) {
+    solveOnce();
     const bool sets_moved = updateActiveSets(h, solve + 1 < kFreeSolves);
     if (!sets_moved && linearisationHolds(h)) break;
     relinearise(h);
-    if (solve + 1 == kMaxSolves) {  // the last sets found are the ones used: solve once more with them
-      assemble(h, a, b);
-      m_system.solve(m_solution, coupled);
-      ++m_work.solves;
-      m_work.rows_solved += coupled;
-    }
+    if (solve + 1 == kMaxSolves) solveOnce();  // the last sets found are the ones used: solve once more with them
   }
   finish(h);
   twist(h, a, b);

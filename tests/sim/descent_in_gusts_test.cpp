@@ -15,7 +15,7 @@
 #include <cstdint>
 
 #include "aero/canopy_aero.h"
-#include "core/air_angles.h"
+#include "descent_closed_form.h"
 #include "scene_fixture.h"
 #include "sim/simulation.h"
 #include "test_budget.h"
@@ -41,15 +41,8 @@ GustDescent fly(const ScenarioSpec& s, std::uint64_t seed) {
   RunOptions options;
   options.seed = seed;
   Simulation sim(model, options);
-  // The cluster on its mains: the capsule and each main's canopy weigh; the apparent mass is
-  // inertia only (docs/model.md).
-  double weight_mass = s.vehicle.mass_kg, cds = 0;
-  for (const ParachuteSpec& p : s.parachutes) {
-    if (p.kind == ParachuteKind::kDrogue) continue;  // released
-    const double count = static_cast<double>(p.attach_m.size());
-    weight_mass += p.canopy_mass_kg * count;
-    cds += p.stages.back().drag_area_m2 * count;
-  }
+  const test::MainsCluster cluster = test::mainsCluster(s);
+  const double weight_mass = cluster.weight_mass_kg, cds = cluster.drag_area_m2;
   const double sigma = DrydenTurbulence(s.turbulence, 1).sigma_mps();
   GustDescent g;
   double sum_r = 0, sum_rr = 0, sum_w = 0, sum_ww = 0, sum_fraction = 0, sum_vt = 0;
@@ -57,10 +50,7 @@ GustDescent fly(const ScenarioSpec& s, std::uint64_t seed) {
     sim.step();
     const CaseResult& result = sim.result();
     const CapsuleSample& c = sim.sample();
-    // The capsule's own drag at its attitude, as in the still-air descent test.
-    const AeroCoefficients k = model.aero.coefficients(c.alpha_rad, c.beta_rad, c.mach);
-    const Vec3 u = freestreamDirection(c.alpha_rad, c.beta_rad);
-    const double capsule_cds = s.vehicle.aero.reference_area_m2 * -(Vec3(-k.CA, k.CY, -k.CN).dot(u));
+    const double capsule_cds = test::capsuleDragArea_m2(model, c);
     const double vt = std::sqrt(2.0 * weight_mass * s.gravity_mps2 / (c.density_kgpm3 * (cds + capsule_cds)));
     const Vec3 v_rel = c.attitude * c.air_velocity_body;
     const double w = c.velocity_mps.z() - v_rel.z() - c.wind_mean_mps.z();  // the vertical gust

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <map>
 
-#include "core/air_angles.h"
+#include "descent_closed_form.h"
 #include "scene_fixture.h"
 #include "sim/simulation.h"
 #include "sim/timeseries_sink.h"
@@ -102,12 +102,8 @@ TEST_CASE("descent on the mains: m g = q sum(CdS), the entrained air weightless"
   s.sequence.run_after_release_s = 60.0;
   const Model model = buildModel(s);
   Simulation sim(model, RunOptions{});
-  double mass = s.vehicle.mass_kg, cds = 0;
-  for (const ParachuteSpec& p : s.parachutes) {
-    if (p.kind == ParachuteKind::kDrogue) continue;  // released
-    mass += p.canopy_mass_kg * static_cast<double>(p.attach_m.size());
-    cds += p.stages.back().drag_area_m2 * static_cast<double>(p.attach_m.size());
-  }
+  const test::MainsCluster cluster = test::mainsCluster(s);
+  const double mass = cluster.weight_mass_kg, cds = cluster.drag_area_m2;
   double sum_sim = 0, sum_analytic = 0;
   int n = 0;
   while (!sim.finished()) {
@@ -116,9 +112,7 @@ TEST_CASE("descent on the mains: m g = q sum(CdS), the entrained air weightless"
     if (r.release_time_s < 0 || sim.time() < r.release_time_s + 40.0) continue;
     const CapsuleSample& c = sim.sample();
     // The capsule's own drag at its attitude, as in the drogue's terminal-velocity test.
-    const AeroCoefficients k = model.aero.coefficients(c.alpha_rad, c.beta_rad, c.mach);
-    const Vec3 u = freestreamDirection(c.alpha_rad, c.beta_rad);
-    const double capsule_cds = s.vehicle.aero.reference_area_m2 * -(Vec3(-k.CA, k.CY, -k.CN).dot(u));
+    const double capsule_cds = test::capsuleDragArea_m2(model, c);
     sum_analytic += std::sqrt(2.0 * mass * s.gravity_mps2 / (c.density_kgpm3 * (cds + capsule_cds)));
     sum_sim += -c.velocity_mps.z();
     ++n;

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "core/air_angles.h"
+#include "descent_closed_form.h"
 #include "scene_fixture.h"
 #include "sim/simulation.h"
 
@@ -29,9 +29,7 @@ TEST_CASE("terminal velocity under the drogue matches mg = q (CdS_chute + CdS_ca
     const CapsuleSample& c = sim.sample();
     if (c.altitude() > s.sequence.window.open_altitude_m + 4.4 * 70.0) continue;
     // Quasi-steady terminal speed at this altitude with the capsule drag at its current attitude...
-    const AeroCoefficients k = model.aero.coefficients(c.alpha_rad, c.beta_rad, c.mach);
-    const Vec3 u = freestreamDirection(c.alpha_rad, c.beta_rad);
-    const double capsule_cds = s.vehicle.aero.reference_area_m2 * -(Vec3(-k.CA, k.CY, -k.CN).dot(u));
+    const double capsule_cds = test::capsuleDragArea_m2(model, c);
     const double v_eq = std::sqrt(2.0 * weight / (c.density_kgpm3 * (chute_cds + capsule_cds)));
     // ...corrected for the deceleration as the air thickens: m dV/dt = -V dV_eq/dh * m, with
     // dV_eq/dh = V_eq / (2 H) and H the local density scale height.
